@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.24)
+# C is enabled because FindHDF5 compiles C test programs.
+project(eglider VERSION 0.1.0 DESCRIPTION "GPU Monte Carlo dispersion analyzer for E-Glider hovering"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(EGLIDER_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON or OFF")
+set_property(CACHE EGLIDER_CUDA PROPERTY STRINGS AUTO ON OFF)
+if(NOT EGLIDER_CUDA MATCHES "^(AUTO|ON|OFF)$")
+  message(FATAL_ERROR "EGLIDER_CUDA must be AUTO, ON or OFF (got '${EGLIDER_CUDA}')")
+endif()
+
+set(EGLIDER_WITH_CUDA OFF)
+if(NOT EGLIDER_CUDA STREQUAL "OFF")
+  include(CheckLanguage)
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 90)  # H100; override with -DCMAKE_CUDA_ARCHITECTURES=...
+    endif()
+    enable_language(CUDA)
+    set(CMAKE_CUDA_STANDARD 17)
+    set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+    find_package(CUDAToolkit REQUIRED)
+    set(EGLIDER_WITH_CUDA ON)
+  elseif(EGLIDER_CUDA STREQUAL "ON")
+    message(FATAL_ERROR "EGLIDER_CUDA=ON but no CUDA compiler was found (set CMAKE_CUDA_COMPILER)")
+  endif()
+endif()
+message(STATUS "eglider: CUDA backend ${EGLIDER_WITH_CUDA}")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Catch2 2.13 REQUIRED)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE EGLIDER_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT EGLIDER_GIT_SHA)
+  set(EGLIDER_GIT_SHA "unknown")
+endif()
+
+# The physics core: header-only, shared by the CPU backend and the CUDA kernels.
+add_library(eglider_core INTERFACE)
+target_include_directories(eglider_core INTERFACE ${CMAKE_SOURCE_DIR})
+target_compile_features(eglider_core INTERFACE cxx_std_17)
+
+add_subdirectory(host)
+if(EGLIDER_WITH_CUDA)
+  add_subdirectory(kernels/gpu)
+endif()
+
+enable_testing()
+add_subdirectory(tests)

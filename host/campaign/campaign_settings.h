@@ -1,0 +1,115 @@
+#pragma once
+// The campaign file, resolved: every key with its value (defaults filled in), SI units.
+// docs/campaign-format.md documents each key; campaign_loader.cpp validates them.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eglider {
+
+enum class BackendChoice { kAuto, kGpu, kCpu };
+enum class OrbitModelChoice { kCw, kFull };
+enum class SrpChoice { kNone, kCannonball };
+enum class ShadowChoice { kNone, kCylindrical, kConical };
+enum class FieldSourceChoice { kNone, kUniform, kFile, kSynthetic };
+enum class OutsidePolicyChoice { kZero, kError };
+enum class IntegratorChoice { kRk4, kDopri5 };
+
+struct CampaignSection {
+  std::string name;
+  long long samples;
+  unsigned long long seed;
+  BackendChoice backend;
+};
+
+struct BodySection {
+  double mu_m3_s2;
+  double radius_m;
+  std::string gravity;  // "point"
+};
+
+struct OrbitSection {
+  OrbitModelChoice model;
+  double semi_major_axis_au;
+  double eccentricity;
+  std::optional<double> period_days;  // N from the period when given, else Kepler's third law
+  double true_anomaly0_deg;
+};
+
+struct SpacecraftSection {
+  double mass_kg;
+  double radius_m;
+  // Exactly one of charge_C and charge_to_mass_C_kg is given in the file; both are resolved here.
+  double charge_C;
+  double charge_to_mass_C_kg;
+  SrpChoice srp;
+  double c_abs;
+  double c_spec;
+  double c_diff;
+};
+
+struct SunSection {
+  double flux_1au_W_m2;
+  ShadowChoice shadow;
+};
+
+struct FieldSection {
+  FieldSourceChoice source;
+  std::array<double, 3> uniform_V_m;
+  std::string file;   // for source = "file", resolved relative to the campaign file
+  std::string model;  // for source = "synthetic"
+  OutsidePolicyChoice outside;
+};
+
+struct InitialSection {
+  std::array<double, 3> position_m;
+  std::array<double, 3> velocity_m_s;
+};
+
+struct PropagationSection {
+  IntegratorChoice integrator;
+  double step_s;
+  double duration_s;
+  double rtol;
+  double atol;
+  double min_step_s;
+  double max_step_s;
+  long long max_steps;
+  double escape_distance_m;
+  double event_tolerance_s;
+};
+
+struct HoldSection {
+  std::array<double, 3> center_m;
+  double radius_m;
+};
+
+// A [[dispersion]] table as written; its values are applied by the campaign engine.
+struct DispersionSpec {
+  std::string target;
+  std::string distribution;  // normal | uniform | truncated_normal | lognormal | list
+  std::vector<double> mean;
+  std::vector<double> sigma;
+  std::vector<std::vector<double>> covariance;
+  std::vector<double> low;
+  std::vector<double> high;
+  std::vector<double> values;
+  int line;  // source line, for later messages
+};
+
+struct CampaignSettings {
+  std::string source_path;  // the campaign file it came from ("<built-in>" when none)
+  CampaignSection campaign;
+  BodySection body;
+  OrbitSection orbit;
+  SpacecraftSection spacecraft;
+  SunSection sun;
+  FieldSection field;
+  InitialSection initial;
+  PropagationSection propagation;
+  HoldSection hold;
+  std::vector<DispersionSpec> dispersions;
+};
+
+}  // namespace eglider

@@ -1,0 +1,44 @@
+#include "host/cli/cli.h"
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "build_info.h"
+#include "host/cli/propagate_command.h"
+#include "host/cli/validate_command.h"
+#include "host/common/errors.h"
+
+namespace eglider {
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{"eglider: Monte Carlo dispersion analysis of electrostatically actuated spacecraft "
+               "(E-Glider) hovering near small asteroids"};
+  app.set_version_flag("--version", std::string("eglider ") + build_info::kVersion + " (git " +
+                                        build_info::kGitSha + ")");
+  app.require_subcommand(1);
+  PropagateOptions propagate;
+  add_propagate_command(app, propagate);
+  ValidateOptions validate;
+  add_validate_command(app, validate);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 uses its own codes (105, 106...); eglider promises 0 for help/version, 2 for misuse.
+    const int code = app.exit(e);
+    return code == 0 ? kExitSuccess : kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand("propagate")) return run_propagate_command(propagate);
+    if (app.got_subcommand("validate")) return run_validate_command(validate);
+  } catch (const InputError& e) {
+    std::cerr << "eglider: error: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "eglider: runtime failure: " << e.what() << '\n';
+    return kExitRuntimeFailure;
+  }
+  return kExitBadInput;
+}
+
+}  // namespace eglider

@@ -1,0 +1,107 @@
+#include "host/cli/propagate_command.h"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "build_info.h"
+#include "host/campaign/campaign_loader.h"
+#include "host/cli/cli.h"
+#include "host/common/atomic_file.h"
+#include "host/propagation/nominal_propagation.h"
+#include "host/propagation/outcome_names.h"
+
+namespace eglider {
+namespace {
+
+nlohmann::ordered_json vec3_json(Vec3 v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
+
+nlohmann::ordered_json propagate_json(const CampaignSettings& settings, const NominalTrajectory& run) {
+  const auto& result = run.result;
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  if (result.has_event) {
+    events.push_back({{"kind", event_kind_name(result.event.kind)},
+                      {"t", result.event.t_s},
+                      {"position", vec3_json(result.event.position_m)}});
+  }
+  return {{"eglider_version", build_info::kVersion},
+          {"git_sha", build_info::kGitSha},
+          {"campaign_file", settings.source_path},
+          {"units", {{"t_final", "s"}, {"position", "m"}, {"velocity", "m s-1"}, {"t", "s"}}},
+          {"frame", "RIC (+x radial away from the Sun, +y along-track, +z orbit normal)"},
+          {"t_final", result.t_final_s},
+          {"position", vec3_json(position_m(result.final_state))},
+          {"velocity", vec3_json(velocity_m_s(result.final_state))},
+          {"outcome", outcome_name(result.outcome)},
+          {"events", events},
+          {"steps",
+           {{"accepted", result.accepted_steps},
+            {"rejected", result.rejected_steps},
+            {"rhs_evaluations", result.rhs_evaluations}}},
+          {"config", nlohmann::ordered_json(campaign_to_json(settings))}};
+}
+
+void print_summary(const CampaignSettings& settings, const NominalTrajectory& run) {
+  const auto& result = run.result;
+  const Vec3 r = position_m(result.final_state);
+  const Vec3 v = velocity_m_s(result.final_state);
+  std::cout << fmt::format("eglider {} ({}): nominal trajectory of '{}' ({})\n",
+                           build_info::kVersion, build_info::kGitSha, settings.campaign.name,
+                           settings.source_path)
+            << fmt::format("outcome   {}\n", outcome_name(result.outcome))
+            << fmt::format("t_final   {:.9g} s\n", result.t_final_s)
+            << fmt::format("position  [{:.12g}, {:.12g}, {:.12g}] m (RIC)\n", r.x, r.y, r.z)
+            << fmt::format("velocity  [{:.12g}, {:.12g}, {:.12g}] m/s (RIC)\n", v.x, v.y, v.z);
+  if (result.has_event) {
+    const Vec3 p = result.event.position_m;
+    std::cout << fmt::format("event     {} at t = {:.9g} s, position [{:.9g}, {:.9g}, {:.9g}] m\n",
+                             event_kind_name(result.event.kind), result.event.t_s, p.x, p.y, p.z);
+  } else {
+    std::cout << "events    none\n";
+  }
+  std::cout << fmt::format("steps     {} accepted, {} rejected, {} right-hand-side evaluations\n",
+                           result.accepted_steps, result.rejected_steps, result.rhs_evaluations);
+}
+
+void write_csv(AtomicFile& file, const NominalTrajectory& run) {
+  std::ostream& out = file.stream();
+  out << "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n";
+  for (const TrajectoryPoint& p : run.points) {
+    out << fmt::format("{:.17g}", p.t_s);
+    for (double value : p.state.y) out << fmt::format(",{:.17g}", value);
+    out << '\n';
+  }
+  file.commit();
+}
+
+}  // namespace
+
+void add_propagate_command(CLI::App& app, PropagateOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "propagate", "Propagate the campaign's nominal (undispersed) trajectory on the CPU");
+  cmd->add_option("campaign", options.campaign_path, "Campaign file (TOML)")->required();
+  cmd->add_flag("--json", options.json, "Print the result as one JSON object");
+  auto* csv = cmd->add_option("--csv", options.csv_path,
+                              "Write the trajectory as CSV (t_s, x_m .. vz_m_s) to this file");
+  cmd->add_option("--every", options.every, "With --csv: write every K-th accepted step")
+      ->check(CLI::PositiveNumber)
+      ->needs(csv);
+}
+
+int run_propagate_command(const PropagateOptions& options) {
+  const CampaignSettings settings = load_campaign_file(options.campaign_path);
+  // Open the CSV before the run so a bad path fails fast, before any work.
+  std::unique_ptr<AtomicFile> csv;
+  if (!options.csv_path.empty()) csv = std::make_unique<AtomicFile>(options.csv_path);
+  const NominalTrajectory run = propagate_nominal(settings, csv ? options.every : 0);
+  if (csv) write_csv(*csv, run);
+  if (options.json) {
+    std::cout << propagate_json(settings, run).dump(2) << '\n';
+  } else {
+    print_summary(settings, run);
+  }
+  return kExitSuccess;
+}
+
+}  // namespace eglider

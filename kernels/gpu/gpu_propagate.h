@@ -1,0 +1,27 @@
+#pragma once
+// Host interface of the CUDA backend; includes no CUDA headers so g++ translation units can use it.
+#include <string>
+#include <vector>
+
+#include "fields/analytic_fields.h"
+#include "kernels/physics/dynamics.h"
+#include "kernels/propagate.h"
+
+namespace eglider {
+
+struct GpuDevice {
+  int index;
+  std::string name;
+  int compute_capability_major;
+  int compute_capability_minor;
+};
+
+// The first CUDA device, or nothing (no driver, no device) without throwing.
+bool find_gpu_device(GpuDevice* device);
+
+// Propagates every initial state with the shared loop body, one thread per state.
+std::vector<PropagationResult<kTranslationalStateSize>> propagate_batch_gpu(
+    const DynamicsModel& model, const UniformField& field, const PropagationSettings& settings,
+    const std::vector<TranslationalState>& initial_states);
+
+}  // namespace eglider

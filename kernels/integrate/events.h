@@ -1,0 +1,66 @@
+#pragma once
+// Terminal events: impact (|r| <= body radius), escape (|r| >= escape distance) and a non-finite
+// state. A crossing is detected at step ends and located on the step's dense output.
+#include <cmath>
+
+#include "kernels/physics/hd.h"
+#include "kernels/physics/state.h"
+
+namespace eglider {
+
+enum class EventKind : int { kImpact = 0, kEscape = 1, kNonFinite = 2 };
+
+struct Event {
+  EventKind kind;
+  double t_s;
+  Vec3 position_m;
+};
+
+struct EventSettings {
+  double body_radius_m;
+  double escape_distance_m;
+  double time_tolerance_s;
+};
+
+// Signed distances that turn non-positive at an event.
+EGLIDER_HD double impact_function_m(const EventSettings& ev, Vec3 r) {
+  return norm(r) - ev.body_radius_m;
+}
+EGLIDER_HD double escape_function_m(const EventSettings& ev, Vec3 r) {
+  return ev.escape_distance_m - norm(r);
+}
+EGLIDER_HD double event_function_m(const EventSettings& ev, EventKind kind, Vec3 r) {
+  return kind == EventKind::kImpact ? impact_function_m(ev, r) : escape_function_m(ev, r);
+}
+
+// Root of the event function over one step, on its interpolant interp(theta), theta in [0, 1],
+// given g(0) > 0 >= g(1). Illinois regula falsi, then bisection to the time tolerance; returns
+// theta. g has a simple root here in practice, so the bracket shrinks superlinearly.
+template <class Interpolant>
+EGLIDER_HD double locate_event_theta(const EventSettings& ev, EventKind kind,
+                                     const Interpolant& interp, double h) {
+  double lo = 0.0, hi = 1.0;
+  double g_lo = event_function_m(ev, kind, position_m(interp(lo)));
+  double g_hi = event_function_m(ev, kind, position_m(interp(hi)));
+  int stuck_side = 0;
+  for (int iteration = 0; iteration < 200 && (hi - lo) * std::fabs(h) > ev.time_tolerance_s;
+       ++iteration) {
+    double mid = (g_lo - g_hi) != 0.0 ? lo + (hi - lo) * g_lo / (g_lo - g_hi) : 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi) || iteration % 8 == 7) mid = 0.5 * (lo + hi);
+    const double g_mid = event_function_m(ev, kind, position_m(interp(mid)));
+    if (g_mid > 0.0) {
+      lo = mid;
+      g_lo = g_mid;
+      if (stuck_side == -1) g_hi *= 0.5;
+      stuck_side = -1;
+    } else {
+      hi = mid;
+      g_hi = g_mid;
+      if (stuck_side == 1) g_lo *= 0.5;
+      stuck_side = 1;
+    }
+  }
+  return hi;  // the first theta known to be at or past the event
+}
+
+}  // namespace eglider

@@ -1,0 +1,218 @@
+#pragma once
+// One trajectory from t = 0 to the duration or the first terminal event. This loop body is the
+// one both backends run: the CPU backend calls it per sample, the CUDA kernel per thread.
+#include <cmath>
+
+#include "kernels/integrate/dopri5.h"
+#include "kernels/integrate/events.h"
+#include "kernels/integrate/rk4.h"
+#include "kernels/physics/hd.h"
+#include "kernels/physics/state.h"
+
+namespace eglider {
+
+enum class IntegratorKind : int { kRk4 = 0, kDopri5 = 1 };
+
+enum class Outcome : int {
+  kCompleted = 0,       // reached the duration
+  kImpact = 1,          // terminal impact event
+  kEscape = 2,          // terminal escape event
+  kNonFinite = 3,       // the state stopped being finite
+  kStepUnderflow = 4,   // dopri5 needed a step below min_step to meet the tolerance
+  kStepLimit = 5,       // max_steps reached before the duration
+};
+
+struct PropagationSettings {
+  IntegratorKind integrator;
+  double step_s;       // RK4 step; dopri5 initial step
+  double duration_s;
+  double rtol;
+  double atol;
+  double min_step_s;   // dopri5 bounds
+  double max_step_s;
+  long long max_steps;
+  EventSettings events;
+};
+
+template <int N>
+struct PropagationResult {
+  Outcome outcome;
+  double t_final_s;
+  StateVector<N> final_state;
+  bool has_event;
+  Event event;
+  long long accepted_steps;
+  long long rejected_steps;
+  long long rhs_evaluations;
+};
+
+// Observers are called as observer(t, state) at t = 0, after every accepted step, and at the
+// terminal state. NullObserver costs nothing in the kernels.
+struct NullObserver {
+  template <int N>
+  EGLIDER_HD void operator()(double, const StateVector<N>&) const {}
+};
+
+namespace detail {
+
+// Checks the end of an accepted step [t0, t0 + h] for impact and escape; on a crossing, moves
+// the result to the located event and returns true.
+template <int N, class Interpolant>
+EGLIDER_HD bool resolve_events(const EventSettings& ev, double t0, double h,
+                               const StateVector<N>& y1, const Interpolant& interp,
+                               PropagationResult<N>& result) {
+  const Vec3 r1 = position_m(y1);
+  const bool impact = impact_function_m(ev, r1) <= 0.0;
+  const bool escape = escape_function_m(ev, r1) <= 0.0;
+  if (!impact && !escape) return false;
+  const EventKind kind = impact ? EventKind::kImpact : EventKind::kEscape;
+  const double theta = locate_event_theta(ev, kind, interp, h);
+  const StateVector<N> at_event = interp(theta);
+  result.outcome = impact ? Outcome::kImpact : Outcome::kEscape;
+  result.t_final_s = t0 + theta * h;
+  result.final_state = at_event;
+  result.has_event = true;
+  result.event = {kind, result.t_final_s, position_m(at_event)};
+  return true;
+}
+
+template <int N>
+EGLIDER_HD void mark_nonfinite(double t_s, const StateVector<N>& last_good,
+                               PropagationResult<N>& result) {
+  result.outcome = Outcome::kNonFinite;
+  result.t_final_s = t_s;
+  result.final_state = last_good;
+  result.has_event = true;
+  result.event = {EventKind::kNonFinite, t_s, position_m(last_good)};
+}
+
+template <int N>
+EGLIDER_HD bool starts_in_event(const EventSettings& ev, const StateVector<N>& y0,
+                                PropagationResult<N>& result) {
+  const Vec3 r0 = position_m(y0);
+  if (!all_finite(y0)) {
+    mark_nonfinite(0.0, y0, result);
+    return true;
+  }
+  const bool impact = impact_function_m(ev, r0) <= 0.0;
+  if (!impact && escape_function_m(ev, r0) > 0.0) return false;
+  result.outcome = impact ? Outcome::kImpact : Outcome::kEscape;
+  result.has_event = true;
+  result.event = {impact ? EventKind::kImpact : EventKind::kEscape, 0.0, r0};
+  return true;
+}
+
+}  // namespace detail
+
+template <class Rhs, int N, class Observer>
+EGLIDER_HD PropagationResult<N> propagate_rk4(const Rhs& f, const PropagationSettings& ps,
+                                              const StateVector<N>& y0, Observer& observer) {
+  PropagationResult<N> result{Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
+  observer(0.0, y0);
+  if (detail::starts_in_event(ps.events, y0, result)) return result;
+  StateVector<N> y = y0;
+  StateVector<N> k1 = f(0.0, y);
+  result.rhs_evaluations = 1;
+  double t = 0.0;
+  for (long long i = 0; t < ps.duration_s; ++i) {
+    if (i >= ps.max_steps) {
+      result.outcome = Outcome::kStepLimit;
+      break;
+    }
+    // t from the step index, not by accumulation, so the last step lands on the duration.
+    const double t1 = std::fmin(ps.duration_s, static_cast<double>(i + 1) * ps.step_s);
+    const double h = t1 - t;
+    const StateVector<N> y1 = rk4_step(f, t, y, k1, h);
+    if (!all_finite(y1)) {
+      detail::mark_nonfinite(t, y, result);
+      result.rhs_evaluations += 3;
+      return result;
+    }
+    const StateVector<N> k1_next = f(t1, y1);
+    result.rhs_evaluations += 4;
+    ++result.accepted_steps;
+    const auto interp = [&](double theta) { return hermite_interpolate(y, k1, y1, k1_next, h, theta); };
+    if (detail::resolve_events(ps.events, t, h, y1, interp, result)) {
+      observer(result.t_final_s, result.final_state);
+      return result;
+    }
+    y = y1;
+    k1 = k1_next;
+    t = t1;
+    observer(t, y);
+  }
+  result.t_final_s = t;
+  result.final_state = y;
+  return result;
+}
+
+template <class Rhs, int N, class Observer>
+EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const PropagationSettings& ps,
+                                                 const StateVector<N>& y0, Observer& observer) {
+  PropagationResult<N> result{Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
+  observer(0.0, y0);
+  if (detail::starts_in_event(ps.events, y0, result)) return result;
+  StateVector<N> y = y0;
+  StateVector<N> k1 = f(0.0, y);
+  result.rhs_evaluations = 1;
+  double t = 0.0;
+  double h = std::fmin(std::fmin(ps.step_s, ps.max_step_s), ps.duration_s);
+  bool after_rejection = false;
+  while (t < ps.duration_s) {
+    if (result.accepted_steps + result.rejected_steps >= ps.max_steps) {
+      result.outcome = Outcome::kStepLimit;
+      break;
+    }
+    const double remaining = ps.duration_s - t;
+    // Take the rest in one step when it is within 1e-12 relative of the proposed step.
+    const bool last = h >= remaining * (1.0 - 1e-12);
+    const double h_try = last ? remaining : h;
+    const Dopri5Trial<N> trial = dopri5_trial(f, t, y, k1, h_try, ps.rtol, ps.atol);
+    result.rhs_evaluations += 6;
+    // NaN compares false; an infinite y1 can still give a finite norm, so test it too.
+    const bool accept = trial.error_norm <= 1.0 && all_finite(trial.y1);
+    if (!accept) {
+      ++result.rejected_steps;
+      const double factor = std::isfinite(trial.error_norm)
+                                ? dopri5_step_factor(trial.error_norm, true) : 0.2;
+      h = h_try * factor;
+      after_rejection = true;
+      if (h < ps.min_step_s) {
+        if (!all_finite(trial.y1) || !std::isfinite(trial.error_norm)) {
+          detail::mark_nonfinite(t, y, result);
+        } else {
+          result.outcome = Outcome::kStepUnderflow;
+          result.t_final_s = t;
+          result.final_state = y;
+        }
+        return result;
+      }
+      continue;
+    }
+    ++result.accepted_steps;
+    const auto interp = [&](double theta) { return dopri5_interpolate(y, k1, trial, h_try, theta); };
+    if (detail::resolve_events(ps.events, t, h_try, trial.y1, interp, result)) {
+      observer(result.t_final_s, result.final_state);
+      return result;
+    }
+    const double factor = dopri5_step_factor(trial.error_norm, after_rejection);
+    after_rejection = false;
+    t = last ? ps.duration_s : t + h_try;
+    y = trial.y1;
+    k1 = trial.k7;
+    observer(t, y);
+    h = std::fmax(ps.min_step_s, std::fmin(ps.max_step_s, h_try * factor));
+  }
+  result.t_final_s = t;
+  result.final_state = y;
+  return result;
+}
+
+template <class Rhs, int N, class Observer>
+EGLIDER_HD PropagationResult<N> propagate(const Rhs& f, const PropagationSettings& ps,
+                                          const StateVector<N>& y0, Observer& observer) {
+  return ps.integrator == IntegratorKind::kRk4 ? propagate_rk4(f, ps, y0, observer)
+                                               : propagate_dopri5(f, ps, y0, observer);
+}
+
+}  // namespace eglider

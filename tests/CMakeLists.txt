@@ -1,0 +1,25 @@
+include(Catch)
+
+# One Catch2 executable per area; every TEST_CASE becomes a ctest test. --warn NoTests makes an
+# executable whose filter matches nothing fail instead of passing silently.
+function(eglider_add_catch_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ${ARG_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE
+    EGLIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests TEST_PREFIX "${name}:")
+endfunction()
+
+file(GLOB EGLIDER_PHYSICS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp)
+eglider_add_catch_test(physics_tests SOURCES ${EGLIDER_PHYSICS_TEST_SOURCES}
+                       LIBRARIES eglider_core Eigen3::Eigen)
+
+file(GLOB EGLIDER_CAMPAIGN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp)
+eglider_add_catch_test(campaign_tests SOURCES ${EGLIDER_CAMPAIGN_TEST_SOURCES}
+                       LIBRARIES eglider_host)
+
+add_subdirectory(cli)
+if(EGLIDER_WITH_CUDA)
+  add_subdirectory(gpu)
+endif()

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -85,7 +86,15 @@ void add_propagate_command(CLI::App& app, PropagateOptions& options) {
   auto* csv = cmd->add_option("--csv", options.csv_path,
                               "Write the trajectory as CSV (t_s, x_m .. vz_m_s) to this file");
   cmd->add_option("--every", options.every, "With --csv: write every K-th accepted step")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            char* end = nullptr;
+            const long long value = std::strtoll(text.c_str(), &end, 10);
+            const bool whole = !text.empty() && *end == '\0';
+            return whole && value >= 1 ? std::string()
+                                       : "must be a whole number >= 1 (got " + text + ")";
+          },
+          "K >= 1"))
       ->needs(csv);
 }
 

@@ -5,7 +5,9 @@ file(MAKE_DIRECTORY ${EGLIDER_CLI_OUT})
 
 function(eglider_cli_case name)
   cmake_parse_arguments(ARG "" "CODE;STDOUT;STDERR;NO_FILE;FILE" "ARGS" ${ARGN})
-  set(defs -DEGLIDER=$<TARGET_FILE:eglider> "-DARGS=${ARG_ARGS}" -DEXPECT_CODE=${ARG_CODE}
+  # Arguments travel joined by '|': a ';' list would be split into separate ctest arguments.
+  string(REPLACE ";" "|" joined_args "${ARG_ARGS}")
+  set(defs -DEGLIDER=$<TARGET_FILE:eglider> "-DARGS=${joined_args}" -DEXPECT_CODE=${ARG_CODE}
       -DWORKDIR=${CMAKE_SOURCE_DIR})
   foreach(key STDOUT STDERR NO_FILE FILE)
     if(DEFINED ARG_${key})
@@ -53,3 +55,6 @@ eglider_cli_case(propagate_csv CODE 0
 # acos(sqrt(u))), u = R/r0, gives 8865.868 s (computed independently with python3).
 eglider_cli_case(impact_event_json CODE 0 ARGS propagate ${EGLIDER_CLI_DATA}/impact.toml --json
                  STDOUT "\"kind\": \"impact\",[^}]*\"t\": 8865\\.86[0-9]")
+eglider_cli_case(every_not_a_number CODE 2
+                 ARGS propagate campaigns/reference.toml --csv ${EGLIDER_CLI_OUT}/nan.csv --every abc
+                 STDERR "--every: must be a whole number >= 1" NO_FILE ${EGLIDER_CLI_OUT}/nan.csv)

@@ -1,6 +1,7 @@
 # Runs one eglider command line and checks its exit code, output and files.
-# -DEGLIDER=<exe> -DARGS=<;-list> -DEXPECT_CODE=<n> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
+# -DEGLIDER=<exe> -DARGS=<arguments joined by '|'> -DEXPECT_CODE=<n> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
 # [-DEXPECT_NO_FILE=<path>] [-DEXPECT_FILE=<path>] [-DWORKDIR=<dir>]
+string(REPLACE "|" ";" ARGS "${ARGS}")
 if(DEFINED EXPECT_NO_FILE)
   file(REMOVE "${EXPECT_NO_FILE}" "${EXPECT_NO_FILE}.partial")
 endif()

@@ -28,7 +28,8 @@ inline bool verbose() {
 // printf-style report of a measured quantity, shown only when EGLIDER_PHYSICS_VERBOSE is set.
 template <class... Args>
 void report(const char* format, Args... args) {
-  if (!verbose()) return;
+  if (!verbose())
+    return;
   std::printf(format, args...);
   std::printf("\n");
   std::fflush(stdout);
@@ -62,12 +63,14 @@ inline DynamicsModel full_model(double a_m, double e, double mean_anomaly0_rad) 
 }
 
 // No impact (radius 0), no escape (1e30 m), event tolerance 1e-6 s.
-inline EventSettings no_events() { return {0.0, 1e30, 1e-6}; }
+inline EventSettings no_events() {
+  return {0.0, 1e30, 1e-6};
+}
 
 inline PropagationSettings dopri5_settings(double duration_s, double rtol, double atol,
                                            EventSettings events = no_events()) {
-  return {IntegratorKind::kDopri5, 10.0, duration_s, rtol, atol, 1e-9, duration_s,
-          100000000LL, events};
+  return {
+      IntegratorKind::kDopri5, 10.0, duration_s, rtol, atol, 1e-9, duration_s, 100000000LL, events};
 }
 
 inline PropagationSettings rk4_settings(double duration_s, double step_s,
@@ -93,7 +96,8 @@ inline TranslationalState cw_closed_form(double n, const TranslationalState& s0,
   const double c = std::cos(n * t), s = std::sin(n * t), nt = n * t;
   TranslationalState out;
   out.y[0] = (4.0 - 3.0 * c) * x0 + (s / n) * u0 + (2.0 / n) * (1.0 - c) * v0;
-  out.y[1] = 6.0 * (s - nt) * x0 + y0 - (2.0 / n) * (1.0 - c) * u0 + ((4.0 * s - 3.0 * nt) / n) * v0;
+  out.y[1] =
+      6.0 * (s - nt) * x0 + y0 - (2.0 / n) * (1.0 - c) * u0 + ((4.0 * s - 3.0 * nt) / n) * v0;
   out.y[2] = c * z0 + (s / n) * w0;
   out.y[3] = 3.0 * n * s * x0 + c * u0 + 2.0 * s * v0;
   out.y[4] = -6.0 * n * (1.0 - c) * x0 - 2.0 * s * u0 + (4.0 * c - 3.0) * v0;

@@ -30,12 +30,14 @@ TEST_CASE("CW closed form reproduces the published test values", "[cw]") {
   // physics_refs.md section 5: state at t = 86400 s and position at t = 864000 s, printed to 16-17
   // significant digits; 1e-13 relative allows a few ulps of rounding in the closed form.
   const TranslationalState day1 = cw_closed_form(kMeanMotion1Au, s0, 86400.0);
-  const double ref_day1[6] = {18.614287972408906,    -6.876332486464088,     7.319343088995405,
+  const double ref_day1[6] = {18.614287972408906,   -6.876332486464088,     7.319343088995405,
                               9.939989695863909e-5, -2.3430181344254813e-5, 4.998232815449379e-5};
-  for (int j = 0; j < 6; ++j) CHECK(day1.y[j] == Approx(ref_day1[j]).epsilon(1e-13));
+  for (int j = 0; j < 6; ++j)
+    CHECK(day1.y[j] == Approx(ref_day1[j]).epsilon(1e-13));
   const TranslationalState day10 = cw_closed_form(kMeanMotion1Au, s0, kTenDays);
   const double ref_day10[3] = {93.45209140148611, -36.816440382779575, 45.942980734495734};
-  for (int j = 0; j < 3; ++j) CHECK(day10.y[j] == Approx(ref_day10[j]).epsilon(1e-13));
+  for (int j = 0; j < 3; ++j)
+    CHECK(day10.y[j] == Approx(ref_day10[j]).epsilon(1e-13));
 }
 
 // Runs dopri5 over ten days and returns the largest position error relative to |r(t)| over all
@@ -52,17 +54,19 @@ double dopri5_max_relative_error(double rtol, long long* steps = nullptr) {
   REQUIRE(result.t_final_s == kTenDays);
   double worst = 0.0;
   for (size_t i = 0; i < obs.t.size(); ++i)
-    worst = std::fmax(worst,
-                      relative_position_error(obs.s[i], cw_closed_form(kMeanMotion1Au, s0, obs.t[i])));
+    worst = std::fmax(
+        worst, relative_position_error(obs.s[i], cw_closed_form(kMeanMotion1Au, s0, obs.t[i])));
   const double final_err =
       relative_position_error(result.final_state, cw_closed_form(kMeanMotion1Au, s0, kTenDays));
   report("[cw] dopri5 rtol %.0e: steps %lld (+%lld rejected), final rel pos err %.3e, max %.3e",
          rtol, result.accepted_steps, result.rejected_steps, final_err, worst);
-  if (steps) *steps = result.accepted_steps;
+  if (steps)
+    *steps = result.accepted_steps;
   return worst;
 }
 
-TEST_CASE("CW dopri5 matches the closed form to a tolerance commensurate with rtol", "[cw][dopri5]") {
+TEST_CASE("CW dopri5 matches the closed form to a tolerance commensurate with rtol",
+          "[cw][dopri5]") {
   const double rtols[4] = {1e-9, 1e-10, 1e-11, 1e-12};
   double errors[4];
   long long steps[4];
@@ -106,7 +110,8 @@ TEST_CASE("CW RK4 converges at fourth order", "[cw][rk4]") {
   // relative) stays two decades above accumulated round-off (~1e-16 per step, <= 160 steps).
   const double steps[4] = {43200.0, 21600.0, 10800.0, 5400.0};
   double errors[4];
-  for (int i = 0; i < 4; ++i) errors[i] = rk4_final_relative_error(steps[i]);
+  for (int i = 0; i < 4; ++i)
+    errors[i] = rk4_final_relative_error(steps[i]);
   for (int i = 1; i < 4; ++i) {
     const double ratio = errors[i - 1] / errors[i];
     report("[cw] rk4 error ratio %.0f/%.0f s: %.3f", steps[i - 1], steps[i], ratio);
@@ -139,7 +144,8 @@ TEST_CASE("CW Jacobi integral of the closed form and of dopri5", "[cw][jacobi]")
   const auto result = propagate(rhs, test::dopri5_settings(kTenDays, 1e-12, 1e-18), s0, obs);
   REQUIRE(result.outcome == Outcome::kCompleted);
   double worst = 0.0;
-  for (const auto& s : obs.s) worst = std::fmax(worst, std::fabs(cw_jacobi(s) / ref - 1.0));
+  for (const auto& s : obs.s)
+    worst = std::fmax(worst, std::fabs(cw_jacobi(s) / ref - 1.0));
   report("[cw] dopri5 rtol 1e-12: max rel Jacobi drift %.3e over %zu points", worst, obs.s.size());
   CHECK(worst < 1e-9);
 }

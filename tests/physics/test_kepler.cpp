@@ -14,11 +14,13 @@ using constants::kPi;
 using test::report;
 
 // Angle difference reduced to (-pi, pi].
-double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
+double wrap_angle(double a) {
+  return std::remainder(a, 2.0 * kPi);
+}
 
 TEST_CASE("Kepler solver residual across M in -10pi..10pi and e in 0..0.99", "[kepler]") {
   const double eccentricities[] = {0.0, 1e-6, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.95, 0.98, 0.99};
-  double worst_residual = 0.0, worst_derivative_scaled = 0.0;
+  double worst_residual = 0.0;
   for (double e : eccentricities) {
     for (int i = 0; i <= 4000; ++i) {
       // 4001 points over [-10 pi, 10 pi], plus the end points and the multiples of pi exactly.
@@ -32,7 +34,19 @@ TEST_CASE("Kepler solver residual across M in -10pi..10pi and e in 0..0.99", "[k
       REQUIRE(residual < 1e-14);
       // The same revolution as M: E - M = e sin E, so |E - M| <= e.
       REQUIRE(std::fabs(ecc - m) <= e + 1e-14);
-      worst_derivative_scaled = std::fmax(worst_derivative_scaled, std::fabs(ecc - m) - e);
+    }
+  }
+  // Edge cases: M = 0 (sin M = 0 in Danby's start), tiny |M|, +-pi and just inside, whole
+  // revolutions. Same residual bound.
+  const double edges[] = {
+      0.0,         1e-300,           -1e-300,      1e-12,     -1e-12,     kPi,
+      -kPi,        kPi - 1e-12,      -kPi + 1e-12, 2.0 * kPi, -2.0 * kPi, 10.0 * kPi,
+      -10.0 * kPi, 3.0 * kPi + 1e-9, 1.0,          -2.5};
+  for (double e : eccentricities) {
+    for (double m : edges) {
+      const double ecc = solve_kepler_eccentric_anomaly(m, e);
+      INFO("e " << e << " M " << m << " E " << ecc);
+      CHECK(std::fabs(ecc - e * std::sin(ecc) - m) < 1e-14);
     }
   }
   report("[kepler] worst residual |E - e sinE - M| = %.3e", worst_residual);
@@ -97,9 +111,9 @@ TEST_CASE("True anomaly from eccentric anomaly is continuous over revolutions", 
     for (int i = -1000; i <= 1000; ++i) {
       const double ecc = 0.0125 * i + 0.001;  // |E| <= 12.5: about two revolutions each way
       const double k = std::round(ecc / (2.0 * kPi));
-      const double theta_ref =
-          2.0 * std::atan(std::sqrt((1.0 + e) / (1.0 - e)) * std::tan(0.5 * (ecc - 2.0 * kPi * k))) +
-          2.0 * kPi * k;
+      const double theta_ref = 2.0 * std::atan(std::sqrt((1.0 + e) / (1.0 - e)) *
+                                               std::tan(0.5 * (ecc - 2.0 * kPi * k))) +
+                               2.0 * kPi * k;
       INFO("e " << e << " E " << ecc);
       // 1e-12 rad: dtheta/dE <= sqrt((1+e)/(1-e)) = 3 times a few ulps of |E| ~ 12.
       REQUIRE(true_from_eccentric_anomaly(ecc, e) == Approx(theta_ref).margin(1e-12));

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# On a machine with a CUDA GPU: runs the GPU tests, then the same tests under compute-sanitizer
+# (memcheck, racecheck, initcheck), writing logs to OUT_DIR.
+set -uo pipefail
+build_dir=${1:?usage: gpu-check.sh BUILD_DIR OUT_DIR}
+out_dir=${2:?usage: gpu-check.sh BUILD_DIR OUT_DIR}
+mkdir -p "$out_dir"
+export LD_LIBRARY_PATH="$(cd "$build_dir" && pwd)/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+status=0
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out_dir/gpu.txt"
+ctest --test-dir "$build_dir" -L gpu --output-on-failure 2>&1 | tee "$out_dir/ctest-gpu.log" \
+  || status=1
+for tool in memcheck racecheck initcheck; do
+  compute-sanitizer --tool "$tool" --error-exitcode 99 "$build_dir/tests/gpu/gpu_tests" \
+    > "$out_dir/sanitizer-$tool.log" 2>&1 || status=1
+  tail -n 3 "$out_dir/sanitizer-$tool.log"
+done
+exit $status

@@ -82,7 +82,7 @@ TEST_CASE("CW dopri5 matches the closed form to a tolerance commensurate with rt
   }
   for (int i = 1; i < 4; ++i) {
     INFO("rtol " << rtols[i - 1] << " -> " << rtols[i]);
-    // Each tenfold tightening must pay off: the error falls (measured 8.5-9.8x per decade; a
+    // Each tenfold tightening must pay off: the error falls (measured 8.7-9.9x per decade; a
     // factor 2 is required) and the step count rises.
     CHECK(errors[i] < 0.5 * errors[i - 1]);
     CHECK(steps[i] > steps[i - 1]);

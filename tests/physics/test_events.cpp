@@ -35,8 +35,12 @@ PropagationSettings event_settings(IntegratorKind kind, double duration, double 
                                ? test::rk4_settings(duration, 100.0)
                                : test::dopri5_settings(duration, 1e-10, 1e-13);
   ps.events = {kBodyRadius, escape_m, kEventTolerance};
+  // Events are detected at step ends only. With every force off the dopri5 error estimate is 0
+  // and the step grows 5x per step; with max_step = duration the ray of the impact test below
+  // crosses the whole 28 m chord (2.8e3 s) inside one step and the impact is missed (kCompleted,
+  // checked by hand). 200 s keeps the steps below the crossing time.
   if (kind == IntegratorKind::kDopri5)
-    ps.max_step_s = 200.0;  // see the note in the report
+    ps.max_step_s = 200.0;
   return ps;
 }
 

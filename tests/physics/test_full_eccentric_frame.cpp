@@ -26,7 +26,7 @@ TEST_CASE("Full model with e = 0 equals CW", "[eccentric][cw]") {
   const double duration = 5.0 * constants::kSecondsPerDay;
   const TranslationalRhs<NoField> rhs_full{full, {}}, rhs_cw{cw, {}};
 
-  // With e = 0, mu/d^3 + thetadot^2 = 3 N^2 etc. hold to rounding (mu = n^2 a^3 to 1 ulp), so
+  // With e = 0, 2 mu/d^3 + thetadot^2 = 3 N^2 etc. hold to rounding (mu = n^2 a^3 to 1 ulp), so
   // the two right-hand sides agree to ~1e-15 relative; both with the same RK4 steps then agree to
   // accumulated rounding. 1e-12 relative: 430 steps x a few ulps, with margin.
   NullObserver null;

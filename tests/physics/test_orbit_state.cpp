@@ -139,10 +139,10 @@ TEST_CASE("orbit_state_at theta-dot and theta-ddot match finite differences", "[
       // rounding 4 ulp(theta) / (h2^2 * scale) ~ 1e-7 and truncation ~(h2 theta-dot)^2 x the
       // harmonics, ~4e-6 at e = 0.9.
       const double h2 = 1e-3 / os.true_anomaly_rate_rad_s;
-      const double second_diff = (orbit_state_at(orbit, t + h2).true_anomaly_rad -
-                                  2.0 * os.true_anomaly_rad +
-                                  orbit_state_at(orbit, t - h2).true_anomaly_rad) /
-                                 (h2 * h2);
+      const double second_diff =
+          (orbit_state_at(orbit, t + h2).true_anomaly_rad - 2.0 * os.true_anomaly_rad +
+           orbit_state_at(orbit, t - h2).true_anomaly_rad) /
+          (h2 * h2);
       const double accel_err2 = std::fabs(second_diff - os.true_anomaly_accel_rad_s2) / accel_scale;
       worst_rate = std::fmax(worst_rate, rate_err);
       worst_accel = std::fmax(worst_accel, accel_err);
@@ -156,8 +156,8 @@ TEST_CASE("orbit_state_at theta-dot and theta-ddot match finite differences", "[
       // 0.9).
       REQUIRE(accel_err2 < 1e-4);
     }
-    report("[orbit] e %.1f: FD rel err theta-dot %.3e, theta-ddot %.3e (2nd diff of theta %.3e)",
-           e, worst_rate, worst_accel, worst_accel2);
+    report("[orbit] e %.1f: FD rel err theta-dot %.3e, theta-ddot %.3e (2nd diff of theta %.3e)", e,
+           worst_rate, worst_accel, worst_accel2);
   }
 }
 

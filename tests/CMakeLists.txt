@@ -19,6 +19,10 @@ file(GLOB EGLIDER_CAMPAIGN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 eglider_add_catch_test(campaign_tests SOURCES ${EGLIDER_CAMPAIGN_TEST_SOURCES}
                        LIBRARIES eglider_host)
 
+file(GLOB EGLIDER_FIELD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fields/*.cpp)
+eglider_add_catch_test(fields_tests SOURCES ${EGLIDER_FIELD_TEST_SOURCES}
+                       LIBRARIES eglider_host)
+
 add_subdirectory(cli)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)

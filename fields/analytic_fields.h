@@ -12,8 +12,12 @@ struct FieldSample {
   bool inside_domain;
 };
 
+// Analytic fields fill all space: their domain never ends.
+constexpr double kUnboundedDomain_m = 1e300;
+
 struct NoField {
   EGLIDER_HD FieldSample sample(Vec3) const { return {{0.0, 0.0, 0.0}, 0.0, true}; }
+  EGLIDER_HD double domain_distance_m(Vec3) const { return kUnboundedDomain_m; }
 };
 
 // E constant everywhere; phi = -E . r, zero at the body centre.
@@ -22,6 +26,7 @@ struct UniformField {
   EGLIDER_HD FieldSample sample(Vec3 r) const {
     return {e_field_V_m, -dot(e_field_V_m, r), true};
   }
+  EGLIDER_HD double domain_distance_m(Vec3) const { return kUnboundedDomain_m; }
 };
 
 }  // namespace eglider

@@ -20,6 +20,7 @@ enum class Outcome : int {
   kNonFinite = 3,       // the state stopped being finite
   kStepUnderflow = 4,   // dopri5 needed a step below min_step to meet the tolerance
   kStepLimit = 5,       // max_steps reached before the duration
+  kLeftField = 6,       // left the field's domain with outside = "error"
 };
 
 struct PropagationSettings {
@@ -55,20 +56,45 @@ struct NullObserver {
 
 namespace detail {
 
-// Checks the end of an accepted step [t0, t0 + h] for impact and escape; on a crossing, moves
-// the result to the located event and returns true.
-template <int N, class Interpolant>
-EGLIDER_HD bool resolve_events(const EventSettings& ev, double t0, double h,
+EGLIDER_HD Outcome outcome_of(EventKind kind) {
+  switch (kind) {
+    case EventKind::kImpact: return Outcome::kImpact;
+    case EventKind::kEscape: return Outcome::kEscape;
+    case EventKind::kLeftField: return Outcome::kLeftField;
+    case EventKind::kNonFinite:
+    default: return Outcome::kNonFinite;
+  }
+}
+
+// Checks the end of an accepted step [t0, t0 + h] for impact, escape and leaving the field; on a
+// crossing, moves the result to the earliest located event and returns true.
+template <class Rhs, int N, class Interpolant>
+EGLIDER_HD bool resolve_events(const Rhs& f, const EventSettings& ev, double t0, double h,
                                const StateVector<N>& y1, const Interpolant& interp,
                                PropagationResult<N>& result) {
   const Vec3 r1 = position_m(y1);
   const bool impact = impact_function_m(ev, r1) <= 0.0;
   const bool escape = escape_function_m(ev, r1) <= 0.0;
-  if (!impact && !escape) return false;
-  const EventKind kind = impact ? EventKind::kImpact : EventKind::kEscape;
-  const double theta = locate_event_theta(ev, kind, interp, h);
+  const bool left = ev.field_boundary_terminal && f.field_domain_distance_m(r1) <= 0.0;
+  if (!impact && !escape && !left) return false;
+  double theta = 2.0;
+  EventKind kind = EventKind::kImpact;
+  const auto consider = [&](bool crossed, EventKind candidate, const auto& g) {
+    if (!crossed) return;
+    const double at = locate_event_theta(g, interp, h, ev.time_tolerance_s);
+    if (at < theta) {
+      theta = at;
+      kind = candidate;
+    }
+  };
+  consider(impact, EventKind::kImpact,
+           [&](const StateVector<N>& s) { return impact_function_m(ev, position_m(s)); });
+  consider(escape, EventKind::kEscape,
+           [&](const StateVector<N>& s) { return escape_function_m(ev, position_m(s)); });
+  consider(left, EventKind::kLeftField,
+           [&](const StateVector<N>& s) { return f.field_domain_distance_m(position_m(s)); });
   const StateVector<N> at_event = interp(theta);
-  result.outcome = impact ? Outcome::kImpact : Outcome::kEscape;
+  result.outcome = outcome_of(kind);
   result.t_final_s = t0 + theta * h;
   result.final_state = at_event;
   result.has_event = true;
@@ -86,19 +112,27 @@ EGLIDER_HD void mark_nonfinite(double t_s, const StateVector<N>& last_good,
   result.event = {EventKind::kNonFinite, t_s, position_m(last_good)};
 }
 
-template <int N>
-EGLIDER_HD bool starts_in_event(const EventSettings& ev, const StateVector<N>& y0,
+template <class Rhs, int N>
+EGLIDER_HD bool starts_in_event(const Rhs& f, const EventSettings& ev, const StateVector<N>& y0,
                                 PropagationResult<N>& result) {
   const Vec3 r0 = position_m(y0);
   if (!all_finite(y0)) {
     mark_nonfinite(0.0, y0, result);
     return true;
   }
-  const bool impact = impact_function_m(ev, r0) <= 0.0;
-  if (!impact && escape_function_m(ev, r0) > 0.0) return false;
-  result.outcome = impact ? Outcome::kImpact : Outcome::kEscape;
+  EventKind kind;
+  if (impact_function_m(ev, r0) <= 0.0) {
+    kind = EventKind::kImpact;
+  } else if (escape_function_m(ev, r0) <= 0.0) {
+    kind = EventKind::kEscape;
+  } else if (ev.field_boundary_terminal && f.field_domain_distance_m(r0) <= 0.0) {
+    kind = EventKind::kLeftField;
+  } else {
+    return false;
+  }
+  result.outcome = outcome_of(kind);
   result.has_event = true;
-  result.event = {impact ? EventKind::kImpact : EventKind::kEscape, 0.0, r0};
+  result.event = {kind, 0.0, r0};
   return true;
 }
 
@@ -109,7 +143,7 @@ EGLIDER_HD PropagationResult<N> propagate_rk4(const Rhs& f, const PropagationSet
                                               const StateVector<N>& y0, Observer& observer) {
   PropagationResult<N> result{Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
   observer(0.0, y0);
-  if (detail::starts_in_event(ps.events, y0, result)) return result;
+  if (detail::starts_in_event(f, ps.events, y0, result)) return result;
   StateVector<N> y = y0;
   StateVector<N> k1 = f(0.0, y);
   result.rhs_evaluations = 1;
@@ -132,7 +166,7 @@ EGLIDER_HD PropagationResult<N> propagate_rk4(const Rhs& f, const PropagationSet
     result.rhs_evaluations += 4;
     ++result.accepted_steps;
     const auto interp = [&](double theta) { return hermite_interpolate(y, k1, y1, k1_next, h, theta); };
-    if (detail::resolve_events(ps.events, t, h, y1, interp, result)) {
+    if (detail::resolve_events(f, ps.events, t, h, y1, interp, result)) {
       observer(result.t_final_s, result.final_state);
       return result;
     }
@@ -151,7 +185,7 @@ EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const Propagation
                                                  const StateVector<N>& y0, Observer& observer) {
   PropagationResult<N> result{Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
   observer(0.0, y0);
-  if (detail::starts_in_event(ps.events, y0, result)) return result;
+  if (detail::starts_in_event(f, ps.events, y0, result)) return result;
   StateVector<N> y = y0;
   StateVector<N> k1 = f(0.0, y);
   result.rhs_evaluations = 1;
@@ -191,7 +225,7 @@ EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const Propagation
     }
     ++result.accepted_steps;
     const auto interp = [&](double theta) { return dopri5_interpolate(y, k1, trial, h_try, theta); };
-    if (detail::resolve_events(ps.events, t, h_try, trial.y1, interp, result)) {
+    if (detail::resolve_events(f, ps.events, t, h_try, trial.y1, interp, result)) {
       observer(result.t_final_s, result.final_state);
       return result;
     }

@@ -10,6 +10,7 @@ const char* outcome_name(Outcome outcome) {
     case Outcome::kNonFinite: return "nonfinite";
     case Outcome::kStepUnderflow: return "step_underflow";
     case Outcome::kStepLimit: return "step_limit";
+    case Outcome::kLeftField: return "left_field";
   }
   return "unknown";
 }
@@ -19,6 +20,7 @@ const char* event_kind_name(EventKind kind) {
     case EventKind::kImpact: return "impact";
     case EventKind::kEscape: return "escape";
     case EventKind::kNonFinite: return "nonfinite";
+    case EventKind::kLeftField: return "left_field";
   }
   return "unknown";
 }

@@ -1,6 +1,6 @@
 add_library(eglider_gpu STATIC gpu_propagate.cu)
 target_link_libraries(eglider_gpu PUBLIC eglider_core CUDA::cudart_static)
 target_compile_options(eglider_gpu PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr
-                       -Xptxas=-warn-double-usage -lineinfo>)
+ -lineinfo>)
 set_target_properties(eglider_gpu PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
                       POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,7 @@
 #pragma once
-// Terminal events: impact (|r| <= body radius), escape (|r| >= escape distance) and a non-finite
-// state. A crossing is detected at step ends and located on the step's dense output.
+// Terminal events: impact (|r| <= body radius), escape (|r| >= escape distance), leaving the
+// field's domain (when its outside policy is "error") and a non-finite state. A crossing is
+// detected at step ends and located on the step's dense output.
 #include <cmath>
 
 #include "kernels/physics/hd.h"
@@ -8,7 +9,7 @@
 
 namespace eglider {
 
-enum class EventKind : int { kImpact = 0, kEscape = 1, kNonFinite = 2 };
+enum class EventKind : int { kImpact = 0, kEscape = 1, kNonFinite = 2, kLeftField = 3 };
 
 struct Event {
   EventKind kind;
@@ -20,6 +21,7 @@ struct EventSettings {
   double body_radius_m;
   double escape_distance_m;
   double time_tolerance_s;
+  bool field_boundary_terminal;  // outside = "error": leaving the field's domain ends the run
 };
 
 // Signed distances that turn non-positive at an event.
@@ -29,25 +31,22 @@ EGLIDER_HD double impact_function_m(const EventSettings& ev, Vec3 r) {
 EGLIDER_HD double escape_function_m(const EventSettings& ev, Vec3 r) {
   return ev.escape_distance_m - norm(r);
 }
-EGLIDER_HD double event_function_m(const EventSettings& ev, EventKind kind, Vec3 r) {
-  return kind == EventKind::kImpact ? impact_function_m(ev, r) : escape_function_m(ev, r);
-}
-
-// Root of the event function over one step, on its interpolant interp(theta), theta in [0, 1],
-// given g(0) > 0 >= g(1). Illinois regula falsi, then bisection to the time tolerance; returns
-// theta. g has a simple root here in practice, so the bracket shrinks superlinearly.
-template <class Interpolant>
-EGLIDER_HD double locate_event_theta(const EventSettings& ev, EventKind kind,
-                                     const Interpolant& interp, double h) {
+// Root of an event function g(state) over one step, on its interpolant interp(theta), theta in
+// [0, 1], given g(0) > 0 >= g(1). Illinois regula falsi with bisection safeguards, to the time
+// tolerance; returns theta. g has a simple root in practice, so the bracket shrinks
+// superlinearly.
+template <class EventFunction, class Interpolant>
+EGLIDER_HD double locate_event_theta(const EventFunction& g, const Interpolant& interp, double h,
+                                     double time_tolerance_s) {
   double lo = 0.0, hi = 1.0;
-  double g_lo = event_function_m(ev, kind, position_m(interp(lo)));
-  double g_hi = event_function_m(ev, kind, position_m(interp(hi)));
+  double g_lo = g(interp(lo));
+  double g_hi = g(interp(hi));
   int stuck_side = 0;
-  for (int iteration = 0; iteration < 200 && (hi - lo) * std::fabs(h) > ev.time_tolerance_s;
+  for (int iteration = 0; iteration < 200 && (hi - lo) * std::fabs(h) > time_tolerance_s;
        ++iteration) {
     double mid = (g_lo - g_hi) != 0.0 ? lo + (hi - lo) * g_lo / (g_lo - g_hi) : 0.5 * (lo + hi);
     if (!(mid > lo && mid < hi) || iteration % 8 == 7) mid = 0.5 * (lo + hi);
-    const double g_mid = event_function_m(ev, kind, position_m(interp(mid)));
+    const double g_mid = g(interp(mid));
     if (g_mid > 0.0) {
       lo = mid;
       g_lo = g_mid;

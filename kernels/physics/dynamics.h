@@ -40,6 +40,9 @@ struct TranslationalRhs {
                    frame_acceleration(model.frame, t_s, r, v);
     return make_translational_state(v, a);
   }
+
+  // Signed distance to the edge of the field's domain (positive inside), for the left_field event.
+  EGLIDER_HD double field_domain_distance_m(Vec3 r) const { return field.domain_distance_m(r); }
 };
 
 }  // namespace eglider

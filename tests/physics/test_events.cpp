@@ -175,6 +175,7 @@ struct NanAfter {
     }
     return rhs(t, s);
   }
+  double field_domain_distance_m(Vec3 r) const { return rhs.field_domain_distance_m(r); }
 };
 
 TEST_CASE("Non-finite states end the run with the last finite state", "[events]") {

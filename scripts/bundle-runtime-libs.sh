@@ -6,9 +6,10 @@
 set -euo pipefail
 build_dir=${1:?usage: bundle-runtime-libs.sh BUILD_DIR}
 mkdir -p "$build_dir/lib"
+lib_dir=$(cd "$build_dir/lib" && pwd)
 find "$build_dir" -maxdepth 3 -type f -perm -u+x ! -path "$build_dir/lib/*" ! -name '*.so*' \
   -exec sh -c 'ldd "$1" 2>/dev/null' _ {} \; \
-  | awk '/=>/ {print $3}' | sort -u \
+  | awk '/=>/ {print $3}' | sort -u | grep -v "^$lib_dir/" \
   | grep -vE '/(libc|libm|libpthread|libdl|librt|libgcc_s|libstdc\+\+)\.so|ld-linux' \
   | xargs -r cp -L -t "$build_dir/lib/"
 du -sh "$build_dir/lib"

@@ -24,20 +24,21 @@ std::string utc_now() {
   return text;
 }
 
-// Reads one axis scale, checks its spacing is uniform, returns (origin, spacing).
-std::pair<double, double> read_axis(hid_t file, int axis, long long* count) {
+long long axis_length(hid_t file, int axis) {
   const std::string name = kAxisScales[axis];
   h5::Handle scale = h5::open_dataset(file, name);
   const auto dims = h5::dataset_dims(scale);
   if (dims.size() != 1) throw InputError("dataset '" + name + "' must be one-dimensional");
-  *count = static_cast<long long>(dims[0]);
-  if (*count < 2 || *count > kMaxFieldNodes) {
-    throw InputError(fmt::format("'{}' has {} entries (valid: 2 to {})", name, *count,
-                                 kMaxFieldNodes));
-  }
-  const std::vector<double> values = h5::read_double_dataset(scale);
-  const double spacing = (values.back() - values.front()) / static_cast<double>(*count - 1);
-  for (long long i = 1; i < *count; ++i) {
+  return static_cast<long long>(dims[0]);
+}
+
+// Reads one axis scale (its length already checked), verifies uniform spacing, returns
+// (origin, spacing).
+std::pair<double, double> read_axis(hid_t file, int axis) {
+  const std::string name = kAxisScales[axis];
+  const std::vector<double> values = h5::read_double_dataset(h5::open_dataset(file, name));
+  const double spacing = (values.back() - values.front()) / static_cast<double>(values.size() - 1);
+  for (size_t i = 1; i < values.size(); ++i) {
     const double step = values[i] - values[i - 1];
     if (!(std::fabs(step - spacing) <= 1e-9 * std::fabs(spacing))) {
       throw InputError(fmt::format("non-uniform spacing in '{}' at index {}: {} m vs {} m", name,
@@ -68,9 +69,10 @@ FieldData read_native(const std::string& path) {
   FieldData field;
   GridGeometry& g = field.geometry;
   long long counts[3];
+  for (int a = 0; a < 3; ++a) counts[a] = axis_length(file, a);
+  check_claimed_node_count(counts[0], counts[1], counts[2], "axis scales");  // before allocating
   double origin[3], spacing[3];
-  for (int a = 0; a < 3; ++a) std::tie(origin[a], spacing[a]) = read_axis(file, a, &counts[a]);
-  check_claimed_node_count(counts[0], counts[1], counts[2], path);
+  for (int a = 0; a < 3; ++a) std::tie(origin[a], spacing[a]) = read_axis(file, a);
   for (int a = 0; a < 3; ++a) g.nodes[a] = static_cast<int>(counts[a]);
   g.grid_origin_m = {origin[0], origin[1], origin[2]};
   g.spacing_m = {spacing[0], spacing[1], spacing[2]};

@@ -36,6 +36,8 @@ inline constexpr ChoiceTable<FieldSourceChoice, 4> kFieldSourceChoices{
      {"synthetic", FieldSourceChoice::kSynthetic}}};
 inline constexpr ChoiceTable<OutsidePolicyChoice, 2> kOutsidePolicyChoices{
     {{"zero", OutsidePolicyChoice::kZero}, {"error", OutsidePolicyChoice::kError}}};
+inline constexpr ChoiceTable<SyntheticGridChoice, 2> kSyntheticGridChoices{
+    {{"study", SyntheticGridChoice::kStudy}, {"full", SyntheticGridChoice::kFull}}};
 inline constexpr ChoiceTable<IntegratorChoice, 2> kIntegratorChoices{
     {{"rk4", IntegratorChoice::kRk4}, {"dopri5", IntegratorChoice::kDopri5}}};
 

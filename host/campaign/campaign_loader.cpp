@@ -64,6 +64,13 @@ const std::vector<KeySpec> kFieldKeys{
     {"file", "field file path, needed for source = \"file\""},
     {"model", "synthetic field model name, needed for source = \"synthetic\""},
     {"outside", "zero or error"},
+    {"scale", "factor on E and phi"},
+    {"symmetry", "none, mirror-y, mirror-z or quarter-yz (source = \"file\")"},
+    {"body_center_grid", "[x, y, z] body centre in the file's grid coordinates, m"},
+    {"parameters", "table of synthetic model parameters"},
+    {"grid", "study or full (source = \"synthetic\")"},
+    {"grid_extent", "[x0, x1, y0, y1, z0, z1] in RIC, m (grid = \"full\")"},
+    {"grid_spacing", "node spacing, m (grid = \"full\")"},
 };
 const std::vector<KeySpec> kInitialKeys{
     {"position", "initial position [x, y, z] in RIC, m"},
@@ -248,6 +255,70 @@ std::string resolve_relative_to(const std::string& campaign_path, const std::str
   return (std::filesystem::path(campaign_path).parent_path() / path).lexically_normal().string();
 }
 
+nlohmann::json toml_to_json(const toml::node& node) {
+  if (const toml::table* table = node.as_table()) {
+    nlohmann::json json = nlohmann::json::object();
+    for (const auto& [key, value] : *table) json[std::string(key.str())] = toml_to_json(value);
+    return json;
+  }
+  if (const toml::array* array = node.as_array()) {
+    nlohmann::json json = nlohmann::json::array();
+    for (const toml::node& element : *array) json.push_back(toml_to_json(element));
+    return json;
+  }
+  if (const auto* v = node.as_integer()) return v->get();
+  if (const auto* v = node.as_floating_point()) return v->get();
+  if (const auto* v = node.as_boolean()) return v->get();
+  if (const auto* v = node.as_string()) return v->get();
+  return nullptr;  // dates and times: no model parameter takes one, the model rejects it
+}
+
+void parse_field_placement(const TomlTableReader& r, FieldSection& f) {
+  for (std::string_view key : {"symmetry", "body_center_grid"}) {
+    if (r.has(key) && f.source != FieldSourceChoice::kFile)
+      r.fail(key, "only valid with field.source = \"file\" (synthetic models place themselves)");
+  }
+  f.symmetry = r.string("symmetry").value_or("");
+  if (!f.symmetry.empty() && f.symmetry != "none" && f.symmetry != "mirror-y" &&
+      f.symmetry != "mirror-z" && f.symmetry != "quarter-yz") {
+    r.fail("symmetry", "must be one of \"none\", \"mirror-y\", \"mirror-z\", \"quarter-yz\"");
+  }
+  f.body_center_grid_m = r.vector3("body_center_grid");
+}
+
+void parse_synthetic_grid(const TomlTableReader& r, FieldSection& f) {
+  const bool synthetic = f.source == FieldSourceChoice::kSynthetic;
+  for (std::string_view key : {"parameters", "grid", "grid_extent", "grid_spacing"}) {
+    if (r.has(key) && !synthetic) r.fail(key, "only valid with field.source = \"synthetic\"");
+  }
+  f.parameters = nlohmann::json::object();
+  if (const toml::table* parameters = r.table("parameters")) f.parameters = toml_to_json(*parameters);
+  f.grid = read_choice(r, "grid", kSyntheticGridChoices, SyntheticGridChoice::kStudy);
+  const bool full = f.grid == SyntheticGridChoice::kFull;
+  for (std::string_view key : {"grid_extent", "grid_spacing"}) {
+    if (full && !r.has(key)) r.fail_missing(key);
+    if (!full && r.has(key)) r.fail(key, "only valid with field.grid = \"full\"");
+  }
+  f.grid_extent_m = {0, 0, 0, 0, 0, 0};
+  f.grid_spacing_m = 0.0;
+  if (!full) return;
+  const toml::node* extent = r.node("grid_extent");
+  const toml::array* values = extent->as_array();
+  if (!values || values->size() != 6)
+    r.fail("grid_extent", "expected an array of 6 numbers [x0, x1, y0, y1, z0, z1] in m");
+  for (std::size_t i = 0; i < 6; ++i) {
+    const std::optional<double> v = (*values)[i].value<double>();
+    if (!v || !std::isfinite(*v)) r.fail("grid_extent", "expected 6 finite numbers, in m");
+    f.grid_extent_m[i] = *v;
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!(f.grid_extent_m[2 * a] < f.grid_extent_m[2 * a + 1]))
+      r.fail("grid_extent", fmt::format("needs {0}0 < {0}1", "xyz"[a]));
+  }
+  f.grid_spacing_m = r.required_number("grid_spacing");
+  check_positive(r, "grid_spacing", f.grid_spacing_m, "m");
+}
+
 FieldSection parse_field(const TomlTableReader& r) {
   FieldSection f;
   f.source = read_choice(r, "source", kFieldSourceChoices, FieldSourceChoice::kNone);
@@ -265,6 +336,10 @@ FieldSection parse_field(const TomlTableReader& r) {
     r.fail("model", "must name a synthetic field model");
   }
   f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kZero);
+  f.scale = r.number_or("scale", 1.0);
+  r.check(f.scale >= 0.0, "scale", f.scale, "must be >= 0");
+  parse_field_placement(r, f);
+  parse_synthetic_grid(r, f);
   return f;
 }
 

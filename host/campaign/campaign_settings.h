@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace eglider {
 
 enum class BackendChoice { kAuto, kGpu, kCpu };
@@ -14,6 +16,7 @@ enum class SrpChoice { kNone, kCannonball };
 enum class ShadowChoice { kNone, kCylindrical, kConical };
 enum class FieldSourceChoice { kNone, kUniform, kFile, kSynthetic };
 enum class OutsidePolicyChoice { kZero, kError };
+enum class SyntheticGridChoice { kStudy, kFull };
 enum class IntegratorChoice { kRk4, kDopri5 };
 
 struct CampaignSection {
@@ -60,6 +63,15 @@ struct FieldSection {
   std::string file;   // for source = "file", resolved relative to the campaign file
   std::string model;  // for source = "synthetic"
   OutsidePolicyChoice outside;
+  double scale;  // multiplies E and phi of any field
+  // Placement overrides for source = "file" (empty / nullopt: as the file says).
+  std::string symmetry;
+  std::optional<std::array<double, 3>> body_center_grid_m;
+  // source = "synthetic": the model's parameters and the grid it is written on.
+  nlohmann::json parameters;
+  SyntheticGridChoice grid;
+  std::array<double, 6> grid_extent_m;  // for grid = "full": x0, x1, y0, y1, z0, z1 (RIC)
+  double grid_spacing_m;                // for grid = "full"
 };
 
 struct InitialSection {

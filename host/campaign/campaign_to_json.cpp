@@ -37,7 +37,8 @@ nlohmann::json dispersion_to_json(const DispersionSpec& spec) {
 
 nlohmann::json field_to_json(const FieldSection& f) {
   nlohmann::json json{{"source", choice_name(kFieldSourceChoices, f.source)},
-                      {"outside", choice_name(kOutsidePolicyChoices, f.outside)}};
+                      {"outside", choice_name(kOutsidePolicyChoices, f.outside)},
+                      {"scale", f.scale}};
   switch (f.source) {
     case FieldSourceChoice::kNone:
       break;
@@ -46,9 +47,17 @@ nlohmann::json field_to_json(const FieldSection& f) {
       break;
     case FieldSourceChoice::kFile:
       json["file"] = f.file;
+      if (!f.symmetry.empty()) json["symmetry"] = f.symmetry;
+      if (f.body_center_grid_m) json["body_center_grid"] = *f.body_center_grid_m;
       break;
     case FieldSourceChoice::kSynthetic:
       json["model"] = f.model;
+      json["parameters"] = f.parameters;
+      json["grid"] = choice_name(kSyntheticGridChoices, f.grid);
+      if (f.grid == SyntheticGridChoice::kFull) {
+        json["grid_extent"] = f.grid_extent_m;
+        json["grid_spacing"] = f.grid_spacing_m;
+      }
       break;
   }
   return json;

@@ -54,6 +54,8 @@ std::vector<Result> propagate_batch_gpu(const DynamicsModel& model, const Unifor
   EGLIDER_CUDA_CHECK(cudaMemcpy(d_initial.get(), initial_states.data(),
                                 initial_states.size() * sizeof(TranslationalState),
                                 cudaMemcpyHostToDevice));
+  // Zeroed so struct padding and unused event fields never reach the host uninitialised.
+  EGLIDER_CUDA_CHECK(cudaMemset(d_results.get(), 0, results.size() * sizeof(Result)));
   const int block = 128;
   const long long grid = (count + block - 1) / block;
   propagate_kernel<<<static_cast<unsigned>(grid), block>>>(

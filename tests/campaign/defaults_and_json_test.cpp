@@ -191,7 +191,7 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
   CHECK(json["spacecraft"]["c_spec"] == 0.43);
   CHECK(json["sun"]["flux_1au"] == 1361.0);
   CHECK(json["sun"]["shadow"] == "none");
-  CHECK(json["field"] == nlohmann::json{{"source", "none"}, {"outside", "zero"}});
+  CHECK(json["field"] == nlohmann::json{{"source", "none"}, {"outside", "zero"}, {"scale", 1.0}});
   CHECK(json["initial"]["position"] == std::vector<double>{177.453, 0.0, 0.0});
   CHECK(json["propagation"]["integrator"] == "dopri5");
   CHECK(json["propagation"]["duration"] == 86400.0);
@@ -219,8 +219,10 @@ values = [[0, 0, 0], [1e-3, 0, 0]]
 )";
   const nlohmann::json json = campaign_to_json(parse_campaign_toml(text, "x.toml"));
   CHECK(json["orbit"]["period_days"].is_null());
-  CHECK(json["field"] ==
-        nlohmann::json{{"source", "uniform"}, {"outside", "zero"}, {"uniform", {0.1, 0.0, 0.0}}});
+  CHECK(json["field"] == nlohmann::json{{"source", "uniform"},
+                                        {"outside", "zero"},
+                                        {"scale", 1.0},
+                                        {"uniform", {0.1, 0.0, 0.0}}});
   CHECK(json["dispersion"][0]["values"] == nlohmann::json{{0.0, 0.0, 0.0}, {1e-3, 0.0, 0.0}});
 }
 

@@ -531,7 +531,7 @@ FieldData import_field(const std::string& path, const OpenPmdSelection& selectio
     for (int a = 0; a < 3; ++a) {
       const double t = static_cast<double>(first[a]) + shift[c][a];
       sampling[a].base = static_cast<long long>(std::floor(t + kPlacementTolerance));
-      sampling[a].fraction = std::max(0.0, t - static_cast<double>(sampling[a].base));
+      sampling[a].fraction = 0.0;
     }
     fill_component(components[c], sampling, nodes, static_cast<int>(c), field.nodes);
   }
@@ -551,7 +551,7 @@ FieldData import_field(const std::string& path, const OpenPmdSelection& selectio
   const auto time = optional_number(iteration_group, "time");
   const auto time_unit = optional_number(iteration_group, "timeUnitSI");
   if (time && time_unit)
-    meta.provenance += fmt::format(", t = {} s", *time * *time_unit);
+    meta.provenance += fmt::format(", t = {:.6g} s", *time * *time_unit);
   meta.provenance += fmt::format(", meshes '{}' and '{}'", e_name, phi_name);
   if (staggered) {
     meta.provenance += fmt::format(

@@ -16,7 +16,8 @@ LinearModel::LinearModel(const nlohmann::json& parameters) {
   const auto& g = gradient_V_m2_.m;
   double largest = 0.0;
   for (const auto& row : g)
-    for (double v : row) largest = std::max(largest, std::fabs(v));
+    for (double v : row)
+      largest = std::max(largest, std::fabs(v));
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
       // A non-symmetric G has no potential: E = -grad phi would not hold.
@@ -27,6 +28,10 @@ LinearModel::LinearModel(const nlohmann::json& parameters) {
                            i, j, g[i][j], j, i, g[j][i]));
       }
     }
+  // Within rounding of symmetric: use the symmetric part so that E = -grad phi holds exactly.
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      gradient_V_m2_.m[i][j] = gradient_V_m2_.m[j][i] = 0.5 * (g[i][j] + g[j][i]);
   resolved_ = p.resolved();
 }
 

@@ -17,7 +17,8 @@ ScreenedSphere::ScreenedSphere(std::vector<double> coefficients_V, double body_r
   q_surface_.assign(l_max + 2, 0.0);
   double q = 1.0 + 1.0 / x;
   for (int l = 1; l <= l_max + 1; ++l) {
-    if (l > 1) q = 1.0 / q + (2.0 * l - 1.0) / x;
+    if (l > 1)
+      q = 1.0 / q + (2.0 * l - 1.0) / x;
     q_surface_[l] = q;
   }
 }
@@ -30,7 +31,8 @@ ScreenedSphere::Sums ScreenedSphere::sums(double r, double mu) const {
   double p_previous = 0.0, p = 1.0, dp_previous = 0.0, dp = 0.0;
   Sums s{0.0, 0.0, 0.0};
   for (int l = 0; l <= l_max; ++l) {
-    if (l > 0) q = 1.0 / q + (2.0 * l + 1.0) / x;
+    if (l > 0)
+      q = 1.0 / q + (2.0 * l + 1.0) / x;
     // k_l'/k_l = l/x - q_{l+1}.
     const double term = a_[l] * ratio;
     s.phi += term * p;
@@ -38,7 +40,8 @@ ScreenedSphere::Sums ScreenedSphere::sums(double r, double mu) const {
     s.d_phi_dmu += term * dp;
     ratio *= q / q_surface_[l + 1];
     // Terms only shrink from here on; stopping also keeps denormals out of far-field sums.
-    if (ratio < 1e-280) break;
+    if (ratio < 1e-280)
+      break;
     const double p_next = l == 0 ? mu : ((2.0 * l + 1.0) * mu * p - l * p_previous) / (l + 1.0);
     // P'_{l+1} = P'_{l-1} + (2l+1) P_l has no pole singularity, unlike (1 - mu^2) forms.
     const double dp_next = dp_previous + (2.0 * l + 1.0) * p;

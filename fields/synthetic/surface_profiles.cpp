@@ -27,7 +27,8 @@ QuadratureRule gauss_legendre(int n) {
       dp = n * (x * p1 - p0) / (x * x - 1.0);
       const double step = p1 / dp;
       x -= step;
-      if (std::fabs(step) <= 1e-15) break;
+      if (std::fabs(step) <= 1e-15)
+        break;
     }
     const double w = 2.0 / ((1.0 - x * x) * dp * dp);
     rule.nodes[i] = x;
@@ -47,10 +48,12 @@ std::vector<double> step_coefficients(double day_V, double night_V, int l_max) {
   // P_l(0) by the three-term recurrence at mu = 0: P_{l+1}(0) = -l/(l+1) P_{l-1}(0).
   std::vector<double> p0(l_max + 2, 0.0);
   p0[0] = 1.0;
-  for (int l = 1; l + 1 <= l_max + 1; ++l) p0[l + 1] = -static_cast<double>(l) / (l + 1) * p0[l - 1];
+  for (int l = 1; l + 1 <= l_max + 1; ++l)
+    p0[l + 1] = -static_cast<double>(l) / (l + 1) * p0[l - 1];
   std::vector<double> a(l_max + 1, 0.0);
   a[0] = 0.5 * (day_V + night_V);
-  for (int l = 1; l <= l_max; l += 2) a[l] = 0.5 * (day_V - night_V) * (p0[l - 1] - p0[l + 1]);
+  for (int l = 1; l <= l_max; l += 2)
+    a[l] = 0.5 * (day_V - night_V) * (p0[l - 1] - p0[l + 1]);
   return a;
 }
 

@@ -51,6 +51,9 @@ std::vector<std::string> read_strings(hid_t attr, const std::string& what) {
     std::vector<char> raw(size * static_cast<size_t>(count));
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mem, size);
+    // Keep the file's padding: converting h5py's NULLPAD strings to NULLTERM drops their last
+    // character.
+    H5Tset_strpad(mem, H5Tget_strpad(type));
     require(H5Aread(attr, mem, raw.data()) >= 0, what + ": cannot read");
     for (hssize_t i = 0; i < count; ++i) {
       std::string s(raw.data() + i * size, size);

@@ -1,7 +1,7 @@
-#include <memory>
-
 #include "kernels/gpu/cuda_check.h"
+#include "kernels/gpu/device_buffer.cuh"
 #include "kernels/gpu/gpu_propagate.h"
+#include "kernels/gpu/texture_field.cuh"
 
 namespace eglider {
 namespace {
@@ -18,15 +18,23 @@ __global__ void propagate_kernel(TranslationalRhs<Field> rhs, PropagationSetting
   results[i] = propagate(rhs, settings, initial[i], observer);
 }
 
-struct DeviceFree {
-  void operator()(void* p) const { cudaFree(p); }
-};
-
-template <class T>
-std::unique_ptr<T, DeviceFree> device_alloc(size_t count) {
-  void* p = nullptr;
-  EGLIDER_CUDA_CHECK(cudaMalloc(&p, count * sizeof(T)));
-  return std::unique_ptr<T, DeviceFree>(static_cast<T*>(p));
+template <class Field>
+std::vector<Result> launch(const DynamicsModel& model, const Field& field,
+                           const PropagationSettings& settings,
+                           const std::vector<TranslationalState>& initial_states) {
+  const size_t count = initial_states.size();
+  if (count == 0) return {};
+  const auto d_initial = device_copy_of(initial_states);
+  const auto d_results = device_zeros<Result>(count);
+  const int block = 128;
+  const size_t grid = (count + block - 1) / block;
+  propagate_kernel<<<static_cast<unsigned>(grid), block>>>(TranslationalRhs<Field>{model, field},
+                                                           settings, d_initial.get(),
+                                                           d_results.get(),
+                                                           static_cast<long long>(count));
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
+  EGLIDER_CUDA_CHECK(cudaDeviceSynchronize());
+  return host_copy_of(d_results, count);
 }
 
 }  // namespace
@@ -46,26 +54,14 @@ bool find_gpu_device(GpuDevice* device) {
 std::vector<Result> propagate_batch_gpu(const DynamicsModel& model, const UniformField& field,
                                         const PropagationSettings& settings,
                                         const std::vector<TranslationalState>& initial_states) {
-  const long long count = static_cast<long long>(initial_states.size());
-  std::vector<Result> results(initial_states.size());
-  if (count == 0) return results;
-  auto d_initial = device_alloc<TranslationalState>(initial_states.size());
-  auto d_results = device_alloc<Result>(initial_states.size());
-  EGLIDER_CUDA_CHECK(cudaMemcpy(d_initial.get(), initial_states.data(),
-                                initial_states.size() * sizeof(TranslationalState),
-                                cudaMemcpyHostToDevice));
-  // Zeroed so struct padding and unused event fields never reach the host uninitialised.
-  EGLIDER_CUDA_CHECK(cudaMemset(d_results.get(), 0, results.size() * sizeof(Result)));
-  const int block = 128;
-  const long long grid = (count + block - 1) / block;
-  propagate_kernel<<<static_cast<unsigned>(grid), block>>>(
-      TranslationalRhs<UniformField>{model, field}, settings, d_initial.get(), d_results.get(),
-      count);
-  EGLIDER_CUDA_CHECK(cudaGetLastError());
-  EGLIDER_CUDA_CHECK(cudaDeviceSynchronize());
-  EGLIDER_CUDA_CHECK(cudaMemcpy(results.data(), d_results.get(), results.size() * sizeof(Result),
-                                cudaMemcpyDeviceToHost));
-  return results;
+  return launch(model, field, settings, initial_states);
+}
+
+std::vector<Result> propagate_batch_gpu(const DynamicsModel& model, const GridField& field,
+                                        TextureMode mode, const PropagationSettings& settings,
+                                        const std::vector<TranslationalState>& initial_states) {
+  const DeviceTexture texture(field, mode);
+  return launch(model, texture.sampler(), settings, initial_states);
 }
 
 }  // namespace eglider

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "fields/analytic_fields.h"
+#include "fields/grid_field.h"
+#include "kernels/gpu/gpu_field.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/propagate.h"
 
@@ -23,5 +25,10 @@ bool find_gpu_device(GpuDevice* device);
 std::vector<PropagationResult<kTranslationalStateSize>> propagate_batch_gpu(
     const DynamicsModel& model, const UniformField& field, const PropagationSettings& settings,
     const std::vector<TranslationalState>& initial_states);
+
+// The same through a gridded field bound to a texture (see gpu_field.h for the modes).
+std::vector<PropagationResult<kTranslationalStateSize>> propagate_batch_gpu(
+    const DynamicsModel& model, const GridField& field, TextureMode mode,
+    const PropagationSettings& settings, const std::vector<TranslationalState>& initial_states);
 
 }  // namespace eglider

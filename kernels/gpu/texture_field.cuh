@@ -1,0 +1,90 @@
+#pragma once
+// Device-side field sampler over a texture object; same sample / sample_with_gradient /
+// domain_distance_m interface as GridField, so TranslationalRhs<TextureField> is the shared
+// dynamics with the field read through the texture unit.
+#include <cuda_runtime.h>
+
+#include "fields/grid_geometry.h"
+#include "fields/trilinear.h"
+#include "kernels/gpu/gpu_field.h"
+
+namespace eglider {
+
+struct TexturePointFetch {
+  cudaTextureObject_t texture;
+  // Unnormalised coordinates address texel centres at +0.5.
+  EGLIDER_HD NodeValue operator()(int i, int j, int k) const {
+#ifdef __CUDA_ARCH__
+    const float4 v = tex3D<float4>(texture, i + 0.5f, j + 0.5f, k + 0.5f);
+    return {v.x, v.y, v.z, v.w};
+#else
+    return {0.0, 0.0, 0.0, 0.0};  // textures exist only on the device
+#endif
+  }
+};
+
+struct TextureField {
+  GridGeometry geometry;
+  cudaTextureObject_t texture;
+  TextureMode mode;
+  double scale;
+
+  EGLIDER_HD FieldSample sample(Vec3 r) const {
+    FieldSample s;
+    if (mode == TextureMode::kHardwareLinear) {
+      s = hardware_sample(r);
+    } else {
+      s = trilinear_sample(geometry, TexturePointFetch{texture}, r);
+    }
+    s.e_field_V_m = scale * s.e_field_V_m;
+    s.potential_V *= scale;
+    return s;
+  }
+
+  // The gradient always comes from the 8 corner values: the filtered fetch has no derivative.
+  EGLIDER_HD FieldGradientSample sample_with_gradient(Vec3 r) const {
+    FieldGradientSample s = trilinear_with_gradient(geometry, TexturePointFetch{texture}, r);
+    if (mode == TextureMode::kHardwareLinear) s.value = hardware_sample(r);
+    s.value.e_field_V_m = scale * s.value.e_field_V_m;
+    s.value.potential_V *= scale;
+    for (auto& row : s.grad_e_V_m2.m)
+      for (double& v : row) v *= scale;
+    return s;
+  }
+
+  EGLIDER_HD double domain_distance_m(Vec3 r) const {
+    return eglider::domain_distance_m(geometry, mirror_into_domain(geometry, r).r_ric_m);
+  }
+
+ private:
+  EGLIDER_HD FieldSample hardware_sample(Vec3 r) const {
+    const MirroredPoint m = mirror_into_domain(geometry, r);
+    const GridCell cell = locate_cell(geometry, m.r_ric_m);
+    if (!cell.inside) return {{0.0, 0.0, 0.0}, 0.0, false};
+#ifdef __CUDA_ARCH__
+    const float4 v = tex3D<float4>(texture, static_cast<float>(cell.i + cell.fx + 0.5),
+                                   static_cast<float>(cell.j + cell.fy + 0.5),
+                                   static_cast<float>(cell.k + cell.fz + 0.5));
+    return {{v.x, m.sign_y * v.y, m.sign_z * v.z}, v.w, true};
+#else
+    return {{0.0, 0.0, 0.0}, 0.0, true};
+#endif
+  }
+};
+
+// Owns the CUDA array and texture object behind a TextureField.
+class DeviceTexture {
+ public:
+  DeviceTexture(const GridField& field, TextureMode mode);
+  ~DeviceTexture();
+  DeviceTexture(const DeviceTexture&) = delete;
+  DeviceTexture& operator=(const DeviceTexture&) = delete;
+
+  TextureField sampler() const { return sampler_; }
+
+ private:
+  cudaArray_t array_ = nullptr;
+  TextureField sampler_{};
+};
+
+}  // namespace eglider

@@ -531,7 +531,7 @@ FieldData import_field(const std::string& path, const OpenPmdSelection& selectio
     for (int a = 0; a < 3; ++a) {
       const double t = static_cast<double>(first[a]) + shift[c][a];
       sampling[a].base = static_cast<long long>(std::floor(t + kPlacementTolerance));
-      sampling[a].fraction = 0.0;
+      sampling[a].fraction = std::max(0.0, t - static_cast<double>(sampling[a].base));
     }
     fill_component(components[c], sampling, nodes, static_cast<int>(c), field.nodes);
   }

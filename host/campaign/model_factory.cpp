@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "fields/field_loader.h"
+#include "fields/synthetic/synthetic_grid.h"
+#include "fields/synthetic/synthetic_registry.h"
 #include "host/common/errors.h"
 #include "kernels/physics/constants.h"
 
@@ -53,21 +56,35 @@ PropagationSettings make_propagation_settings(const CampaignSettings& s) {
   ps.min_step_s = p.min_step_s;
   ps.max_step_s = p.max_step_s;
   ps.max_steps = p.max_steps;
-  ps.events = {s.body.radius_m, p.escape_distance_m, p.event_tolerance_s};
+  const bool gridded = s.field.source == FieldSourceChoice::kFile ||
+                       s.field.source == FieldSourceChoice::kSynthetic;
+  ps.events = {s.body.radius_m, p.escape_distance_m, p.event_tolerance_s,
+               gridded && s.field.outside == OutsidePolicyChoice::kError};
   return ps;
 }
 
-AnalyticField make_analytic_field(const CampaignSettings& s) {
-  switch (s.field.source) {
-    case FieldSourceChoice::kNone: return NoField{};
+CampaignField make_campaign_field(const CampaignSettings& s) {
+  const FieldSection& f = s.field;
+  switch (f.source) {
+    case FieldSourceChoice::kNone: return {NoField{}, nullptr};
     case FieldSourceChoice::kUniform:
-      return UniformField{{s.field.uniform_V_m[0], s.field.uniform_V_m[1], s.field.uniform_V_m[2]}};
+      return {UniformField{f.scale * Vec3{f.uniform_V_m[0], f.uniform_V_m[1], f.uniform_V_m[2]}},
+              nullptr};
     case FieldSourceChoice::kFile:
     case FieldSourceChoice::kSynthetic:
       break;
   }
-  throw InputError(s.source_path + ": field.source: gridded fields (\"file\", \"synthetic\") are "
-                   "not available in this build yet; valid here: \"none\", \"uniform\"");
+  std::shared_ptr<FieldData> data;
+  if (f.source == FieldSourceChoice::kFile) {
+    data = std::make_shared<FieldData>(load_field_file(f.file, {f.symmetry, f.body_center_grid_m}));
+  } else {
+    const auto model = make_synthetic_model(f.model, f.parameters, s.body.radius_m);
+    const GridGeometry grid = f.grid == SyntheticGridChoice::kStudy
+                                  ? study_grid()
+                                  : full_domain_grid(f.grid_extent_m, f.grid_spacing_m);
+    data = std::make_shared<FieldData>(generate_synthetic_field(*model, grid));
+  }
+  return {data->view(f.scale), data};
 }
 
 TranslationalState make_initial_state(const CampaignSettings& s) {

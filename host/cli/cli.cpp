@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "build_info.h"
+#include "host/cli/field_command.h"
 #include "host/cli/propagate_command.h"
 #include "host/cli/validate_command.h"
 #include "host/common/errors.h"
@@ -21,6 +22,8 @@ int run_cli(int argc, char** argv) {
   add_propagate_command(app, propagate);
   ValidateOptions validate;
   add_validate_command(app, validate);
+  FieldOptions field;
+  add_field_command(app, field);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -31,6 +34,7 @@ int run_cli(int argc, char** argv) {
   try {
     if (app.got_subcommand("propagate")) return run_propagate_command(propagate);
     if (app.got_subcommand("validate")) return run_validate_command(validate);
+    if (app.got_subcommand("field")) return run_field_command(app, field);
   } catch (const InputError& e) {
     std::cerr << "eglider: error: " << e.what() << '\n';
     return kExitBadInput;

@@ -10,6 +10,7 @@
 #include "host/campaign/campaign_loader.h"
 #include "host/cli/cli.h"
 #include "host/common/atomic_file.h"
+#include "host/propagation/field_description.h"
 #include "host/propagation/nominal_propagation.h"
 #include "host/propagation/outcome_names.h"
 
@@ -36,6 +37,7 @@ nlohmann::ordered_json propagate_json(const CampaignSettings& settings, const No
           {"velocity", vec3_json(velocity_m_s(result.final_state))},
           {"outcome", outcome_name(result.outcome)},
           {"events", events},
+          {"field", describe_field(settings.field, run.field.get())},
           {"steps",
            {{"accepted", result.accepted_steps},
             {"rejected", result.rejected_steps},
@@ -50,6 +52,7 @@ void print_summary(const CampaignSettings& settings, const NominalTrajectory& ru
   std::cout << fmt::format("eglider {} ({}): nominal trajectory of '{}' ({})\n",
                            build_info::kVersion, build_info::kGitSha, settings.campaign.name,
                            settings.source_path)
+            << fmt::format("field     {}\n", field_summary_line(settings.field, run.field.get()))
             << fmt::format("outcome   {}\n", outcome_name(result.outcome))
             << fmt::format("t_final   {:.9g} s\n", result.t_final_s)
             << fmt::format("position  [{:.12g}, {:.12g}, {:.12g}] m (RIC)\n", r.x, r.y, r.z)

@@ -17,7 +17,7 @@ void add_validate_command(CLI::App& app, ValidateOptions& options) {
 
 int run_validate_command(const ValidateOptions& options) {
   const CampaignSettings settings = load_campaign_file(options.campaign_path);
-  make_analytic_field(settings);  // field sources this build cannot sample fail here too
+  make_campaign_field(settings);  // a bad field file or model parameter fails here too
   std::cout << campaign_to_json(settings).dump(2) << '\n';
   return kExitSuccess;
 }

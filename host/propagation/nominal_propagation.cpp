@@ -31,13 +31,15 @@ NominalTrajectory propagate_nominal(const CampaignSettings& settings, long long 
   const TranslationalState initial = make_initial_state(settings);
   NominalTrajectory trajectory{};
   DecimatingRecorder recorder(record_every, &trajectory.points);
+  const CampaignField field = make_campaign_field(settings);
+  trajectory.field = field.data;
   trajectory.result = std::visit(
       [&](const auto& field) {
         using Field = std::decay_t<decltype(field)>;
         const TranslationalRhs<Field> rhs{model, field};
         return propagate(rhs, propagation, initial, recorder);
       },
-      make_analytic_field(settings));
+      field.sampler);
   if (record_every > 0 && (trajectory.points.empty() ||
                            trajectory.points.back().t_s != trajectory.result.t_final_s)) {
     trajectory.points.push_back({trajectory.result.t_final_s, trajectory.result.final_state});

@@ -113,6 +113,27 @@ TEST_CASE("Quarter-domain mirroring flips E_y and E_z and keeps phi even", "[fie
     }
 }
 
+TEST_CASE("On a mirror plane the gradient is the mean of both sides", "[fields]") {
+  const GridGeometry g = small_grid(FieldSymmetry::kQuarterYZ);
+  FieldData field;
+  field.geometry = g;
+  field.nodes.resize(4ull * 9 * 6 * 5);
+  for (size_t n = 0; n < field.nodes.size(); ++n) field.nodes[n] = std::cos(0.11 * n) + 0.1 * n;
+  const GridField view = field.view();
+  const Vec3 on_plane{1.3, 0.0, 2.1};
+  const double h = 1e-6;
+  const FieldGradientSample s = view.sample_with_gradient(on_plane);
+  const double left = (view.sample(on_plane).e_field_V_m.x -
+                       view.sample({1.3, -h, 2.1}).e_field_V_m.x) / h;
+  const double right = (view.sample({1.3, h, 2.1}).e_field_V_m.x -
+                        view.sample(on_plane).e_field_V_m.x) / h;
+  CHECK(left == Approx(-right).epsilon(1e-6));  // the kink: E_x is even in y
+  // dE_x/dy averages to 0 on the plane, so the symmetrised entry is half of dE_y/dx.
+  const double dey_dx = (view.sample({1.3 + h, 0.0, 2.1}).e_field_V_m.y -
+                         view.sample({1.3 - h, 0.0, 2.1}).e_field_V_m.y) / (2 * h);
+  CHECK(s.grad_e_V_m2.m[0][1] == Approx(0.5 * dey_dx).margin(1e-6));
+}
+
 TEST_CASE("Points outside the stored domain sample as zero and report it", "[fields]") {
   const GridGeometry g = small_grid(FieldSymmetry::kQuarterYZ);
   const FieldData field = linear_field(g, {0.1, 0.2, 0.3}, 1.0);

@@ -117,10 +117,10 @@ TEST_CASE("debye-sphere satisfies lap(phi) = phi / lambda^2 outside the body", "
     double laplacian = 0.0;
     for (Vec3 e : {Vec3{h, 0, 0}, Vec3{0, h, 0}, Vec3{0, 0, h}})
       laplacian += (phi(r + e) - 2.0 * phi(r) + phi(r - e)) / (h * h);
-    // Truncation ~h^2 phi''''/12 and rounding ~4 eps |phi| / h^2 are both below 1e-5 of the
-    // largest second-derivative scale; tolerance stated against |phi| / lambda^2 + 1e-6 V/m^2.
+    // Truncation ~h^2 phi''''/12 and rounding ~4 eps |phi| / h^2 keep the residual below 2e-6
+    // of phi / lambda^2 at these points (measured); tolerance 2e-5 relative, 1e-7 V/m^2 absolute.
     INFO("r = (" << r.x << ", " << r.y << ", " << r.z << ")");
-    CHECK(laplacian == Approx(phi(r) / (lambda * lambda)).epsilon(1e-4).margin(1e-6));
+    CHECK(laplacian == Approx(phi(r) / (lambda * lambda)).epsilon(2e-5).margin(1e-7));
   }
 }
 
@@ -149,9 +149,9 @@ TEST_CASE("Surface profile coefficients", "[synthetic]") {
     CHECK(a[0] == Approx(-17.0).epsilon(1e-12));
     for (int l = 2; l <= 160; l += 2)
       CHECK(a[l] == Approx(0.0).margin(1e-11));
-    // Truncation at l = 160 leaves ripples of a few mV (width 0.05 needs l_max >~ 8 / width).
+    // Truncation at l = 160 leaves ripples of at most 0.17 mV (measured over mu in [-1, 1]).
     for (double mu : {0.9, 0.5, 0.2, 0.1, 0.05, 0.0, -0.03, -0.3, -0.8})
-      CHECK(series(mu) == Approx(tanh_profile(mu, 9.0, -43.0, width)).margin(0.01));
+      CHECK(series(mu) == Approx(tanh_profile(mu, 9.0, -43.0, width)).margin(1e-3));
   }
 }
 

@@ -69,32 +69,37 @@ TEST_CASE("generate_synthetic_field fills the study grid from pic-like", "[synth
     CHECK(inside[3] == Approx(model.evaluate({0.0, kRadius, 0.0}).potential_V).epsilon(1e-12));
   }
 
-  SECTION("trilinear sampling at x = -42 m is within the interpolation bound") {
-    // Trilinear error <= h^2/8 (|phi_xx| + |phi_yy| + |phi_zz|) over the cell; bound with the
-    // second derivatives at the point times 2 (they vary by < 2x over one 1.4 m cell here).
+  SECTION("trilinear sampling near x = -42 m is within the interpolation bound") {
+    // Trilinear error <= h^2/8 (|f_xx| + |f_yy| + |f_zz|) over the cell, for phi and for each E
+    // component (E is interpolated from exact node values). Bound with the second derivatives
+    // at the point times 2: they vary by far less than 2x over one 1.4 m cell 28 m up.
     const GridField view = field.view();
-    const double h = 1.4;
-    for (Vec3 r : {Vec3{-42.3, 0.7, 0.35}, Vec3{-41.65, -0.5, 0.9}, Vec3{-20.5, 10.3, 5.1}}) {
+    const double h = 1.4, d = 1e-2;
+    for (Vec3 r : {Vec3{-42.3, 0.7, 0.35}, Vec3{-41.65, -0.5, 0.9}, Vec3{-42.7, 0.7, 0.7}}) {
       const FieldPointValue exact = model.evaluate(r);
       const FieldSample s = view.sample(r);
       REQUIRE(s.inside_domain);
-      const double d = 1e-2;
-      double curvature = 0.0;
-      for (Vec3 e : {Vec3{d, 0, 0}, Vec3{0, d, 0}, Vec3{0, 0, d}})
-        curvature += std::fabs(model.evaluate(r + e).potential_V - 2.0 * exact.potential_V +
-                               model.evaluate(r - e).potential_V) /
-                     (d * d);
-      const double bound = 2.0 * h * h / 8.0 * curvature;
-      INFO("r = (" << r.x << ", " << r.y << ", " << r.z << "): phi error "
-                   << s.potential_V - exact.potential_V << " V, bound " << bound << " V");
-      CHECK(std::fabs(s.potential_V - exact.potential_V) <= bound);
-      // E is interpolated from exact node values, so the same order of error: h^2/8 |lap E|.
-      CHECK(norm(s.e_field_V_m - exact.e_field_V_m) <= 0.1 * norm(exact.e_field_V_m));
+      double phi_curvature = 0.0, e_curvature = 0.0;
+      for (Vec3 e : {Vec3{d, 0, 0}, Vec3{0, d, 0}, Vec3{0, 0, d}}) {
+        const FieldPointValue plus = model.evaluate(r + e), minus = model.evaluate(r - e);
+        phi_curvature +=
+            std::fabs(plus.potential_V - 2.0 * exact.potential_V + minus.potential_V) / (d * d);
+        e_curvature +=
+            norm(plus.e_field_V_m - 2.0 * exact.e_field_V_m + minus.e_field_V_m) / (d * d);
+      }
+      const double phi_error = s.potential_V - exact.potential_V;
+      const double e_error = norm(s.e_field_V_m - exact.e_field_V_m);
+      INFO("r = (" << r.x << ", " << r.y << ", " << r.z << "): phi error " << phi_error << " V of "
+                   << exact.potential_V << ", E error " << e_error << " V/m of "
+                   << norm(exact.e_field_V_m));
+      CHECK(std::fabs(phi_error) <= 2.0 * h * h / 8.0 * phi_curvature);
+      CHECK(e_error <= 2.0 * h * h / 8.0 * e_curvature);
     }
-    // Measured (documented in docs/synthetic-fields.md): at (-42.3, 0.7, 0.35) the phi error is
-    // ~2e-4 V on -0.16 V, and E_x within ~1 % of 0.0155 V/m.
+    // Measured (docs/synthetic-fields.md): at (-42.3, 0.7, 0.35) phi is off by 1.5e-4 V of
+    // -0.157 V and E_x by 0.09 % of 0.0150 V/m.
     const Vec3 r{-42.3, 0.7, 0.35};
-    CHECK(std::fabs(view.sample(r).potential_V - model.evaluate(r).potential_V) < 1e-3);
+    CHECK(std::fabs(view.sample(r).potential_V - model.evaluate(r).potential_V) < 3e-4);
+    CHECK(std::fabs(view.sample(r).e_field_V_m.x / model.evaluate(r).e_field_V_m.x - 1.0) < 2e-3);
   }
 }
 

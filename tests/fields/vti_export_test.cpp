@@ -142,7 +142,7 @@ TEST_CASE("VTI export writes ImageData with RIC origin and every value in VTK or
   CHECK(numbers(content(xml, "Name=\"synthetic\"", "Array")) == std::vector<double>{1.0});
 }
 
-TEST_CASE("VTI export of an imported field has no synthetic note; bad paths are input errors",
+TEST_CASE("VTI export of an imported field has no synthetic note and bad paths are input errors",
           "[export]") {
   TempDir dir;
   FieldData field = small_field(false);

@@ -58,3 +58,39 @@ eglider_cli_case(impact_event_json CODE 0 ARGS propagate ${EGLIDER_CLI_DATA}/imp
 eglider_cli_case(every_not_a_number CODE 2
                  ARGS propagate campaigns/reference.toml --csv ${EGLIDER_CLI_OUT}/nan.csv --every abc
                  STDERR "--every: must be a whole number >= 1" NO_FILE ${EGLIDER_CLI_OUT}/nan.csv)
+
+# Fields.
+eglider_cli_case(field_generate_pic_like CODE 0
+                 ARGS field generate --model pic-like --out ${EGLIDER_CLI_OUT}/pic.h5
+                 STDOUT "SYNTHETIC field 'pic-like' \\(121 x 31 x 31 nodes\\)"
+                 FILE ${EGLIDER_CLI_OUT}/pic.h5)
+eglider_cli_case(field_info_json CODE 0 ARGS field info ${EGLIDER_CLI_DATA}/small_field.csv --json
+                 STDOUT "\"synthetic\": false.*\"nodes\": \\[\n +3,\n +2,\n +2")
+# The CSV holds phi = 1 + 0.5 x - 0.25 y + 2 z (V): E = (-0.5, 0.25, -2) V/m everywhere, and
+# trilinear sampling is exact for it: phi(0.5, 0.5, 0.5) = 2.125 V.
+eglider_cli_case(field_sample_json CODE 0
+                 ARGS field sample ${EGLIDER_CLI_DATA}/small_field.csv --at 0.5,0.5,0.5 --json
+                 STDOUT "\"E\": \\[\n +-0\\.5,\n +0\\.25,\n +-2\\.0\n +\\],\n +\"phi\": 2\\.125")
+eglider_cli_case(field_unknown_model CODE 2
+                 ARGS field generate --model pic-lik --out ${EGLIDER_CLI_OUT}/bad_model.h5
+                 STDERR "pic-lik.*did you mean 'pic-like'" NO_FILE ${EGLIDER_CLI_OUT}/bad_model.h5)
+eglider_cli_case(field_unknown_parameter CODE 2
+                 ARGS field generate --model debye-sphere --param debye_lenght_m=10
+                      --out ${EGLIDER_CLI_OUT}/bad_param.h5
+                 STDERR "debye_lenght_m.*did you mean" NO_FILE ${EGLIDER_CLI_OUT}/bad_param.h5)
+eglider_cli_case(field_full_grid_needs_extent CODE 2
+                 ARGS field generate --model uniform --grid full --out ${EGLIDER_CLI_OUT}/full.h5
+                 STDERR "--grid full needs --extent" NO_FILE ${EGLIDER_CLI_OUT}/full.h5)
+eglider_cli_case(field_bad_output_extension CODE 2
+                 ARGS field generate --model uniform --out ${EGLIDER_CLI_OUT}/field.txt
+                 STDERR "use .h5" NO_FILE ${EGLIDER_CLI_OUT}/field.txt)
+eglider_cli_case(field_missing_file CODE 2 ARGS field info ${EGLIDER_CLI_DATA}/no_such_field.h5
+                 STDERR "no_such_field.h5")
+eglider_cli_case(field_not_a_field CODE 2 ARGS field info ${EGLIDER_CLI_DATA}/minimal.toml
+                 STDERR "minimal.toml: unrecognised field file")
+eglider_cli_case(field_convert_vti CODE 0
+                 ARGS field convert ${EGLIDER_CLI_DATA}/small_field.csv ${EGLIDER_CLI_OUT}/small.vti
+                 FILE ${EGLIDER_CLI_OUT}/small.vti)
+eglider_cli_case(propagate_synthetic_field CODE 0
+                 ARGS propagate ${EGLIDER_CLI_DATA}/pic_like.toml --json
+                 STDOUT "\"synthetic\": true,\n +\"note\": \"SYNTHETIC FIELD")

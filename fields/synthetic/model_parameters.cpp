@@ -32,7 +32,7 @@ bool contains(const ValueRange& range, double v) {
 }  // namespace
 
 ModelParameters::ModelParameters(std::string model, const nlohmann::json& parameters,
-                                 std::vector<std::string> known)
+                                 const std::vector<std::string>& known)
     : model_(std::move(model)),
       parameters_(parameters.is_null() ? nlohmann::json::object() : parameters) {
   if (!parameters_.is_object()) {

@@ -23,7 +23,7 @@ class ModelParameters {
   // Throws InputError when `parameters` is neither null nor an object, or names a parameter not
   // in `known`.
   ModelParameters(std::string model, const nlohmann::json& parameters,
-                  std::vector<std::string> known);
+                  const std::vector<std::string>& known);
 
   double number(const std::string& name, double fallback, const ValueRange& range);
   int integer(const std::string& name, int fallback, int low, int high);

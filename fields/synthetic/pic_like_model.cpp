@@ -121,8 +121,9 @@ PicLikeModel::Parts PicLikeModel::build(const nlohmann::json& parameters, double
     const double above = h_min + 10.0 * lambda_sw * k / kSteps;
     if (!(slope(below) < 0.0) || !(slope(above) > 0.0)) {
       p.fail("sheath_minimum_potential_V",
-             fmt::format("{} the sub-solar profile has another stationary point near "
-                         "{:.3g} m altitude; choose a shallower minimum or other heights",
+             fmt::format("{} the sub-solar profile is not single-welled (its slope has the "
+                         "wrong sign at {:.3g} m altitude); no sheath of this form fits, try "
+                         "another minimum height or potential",
                          context, slope(below) < 0.0 ? above : below));
     }
   }

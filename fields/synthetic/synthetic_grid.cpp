@@ -14,7 +14,7 @@ Vec3 node_position(const GridGeometry& g, int i, int j, int k) {
   return grid - g.body_center_grid_m;
 }
 
-bool close(double a, double b) {
+bool nearly_equal(double a, double b) {
   return std::fabs(a - b) <= 1e-9 * std::fmax(std::fabs(a), std::fabs(b)) + 1e-12;
 }
 
@@ -33,9 +33,10 @@ void check_mirror_symmetry(const SyntheticModel& model, const GridGeometry& g, c
         const Vec3 mirrored = axis == 'y' ? Vec3{r.x, -r.y, r.z} : Vec3{r.x, r.y, -r.z};
         const FieldPointValue v = model.evaluate(r), m = model.evaluate(mirrored);
         const double sy = axis == 'y' ? -1.0 : 1.0, sz = axis == 'z' ? -1.0 : 1.0;
-        if (!(close(v.potential_V, m.potential_V) && close(v.e_field_V_m.x, m.e_field_V_m.x) &&
-              close(v.e_field_V_m.y, sy * m.e_field_V_m.y) &&
-              close(v.e_field_V_m.z, sz * m.e_field_V_m.z))) {
+        if (!(nearly_equal(v.potential_V, m.potential_V) &&
+              nearly_equal(v.e_field_V_m.x, m.e_field_V_m.x) &&
+              nearly_equal(v.e_field_V_m.y, sy * m.e_field_V_m.y) &&
+              nearly_equal(v.e_field_V_m.z, sz * m.e_field_V_m.z))) {
           throw InputError(fmt::format(
               "synthetic:{}: the grid mirrors about {} = 0 but the model is not symmetric about "
               "it (at RIC ({}, {}, {}) m: phi = {} V, E = ({}, {}, {}) V/m; mirrored: phi = {} V, "

@@ -1,8 +1,6 @@
 #pragma once
 // "uniform": E constant, phi = -E . r (zero at the body centre). Fills all space; the body is
 // ignored. For tests and what-if studies.
-#include <memory>
-
 #include "fields/synthetic/synthetic_model.h"
 
 namespace eglider {

@@ -72,7 +72,7 @@ TEST_CASE("bad values name the parameter and the valid range", "[synthetic]") {
   CHECK_THAT(error_of("pic-like", {{"sheath_minimum_height_m", 8.0}}),
              Catch::StartsWith("parameter 'sheath_minimum_potential_V' of model 'pic-like': with "
                                "sheath_minimum_height_m = 8 m") &&
-                 Catch::Contains("another stationary point"));
+                 Catch::Contains("not single-welled"));
   CHECK_THAT(error_of("debye-sphere", {}), Catch::Equals("no error"));
   CHECK_THAT(error_of("pic-like", {}), Catch::Equals("no error"));
 }

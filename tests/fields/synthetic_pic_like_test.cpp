@@ -38,6 +38,13 @@ TEST_CASE("pic-like hits the surface potentials exactly", "[synthetic]") {
   const PicLikeModel model(nlohmann::json::object(), kRadius);
   CHECK(potential(model, {-kRadius, 0.0, 0.0}) == Approx(9.0).epsilon(1e-12));
   CHECK(potential(model, {kRadius, 0.0, 0.0}) == Approx(-43.0).epsilon(1e-12));
+  // At the sub-solar point the screened part carries V_d and the sheath layer F(0) = c1 + c2;
+  // V_d < 0: above the sheath the sunlit body looks negative, as a negative minimum requires.
+  const SheathProfile& sheath = model.sheath_profile();
+  CHECK(model.screened_dayside_potential_V() < 0.0);
+  CHECK(model.screened_dayside_potential_V() + sheath.c1_V + sheath.c2_V ==
+        Approx(9.0).epsilon(1e-12));
+  CHECK(sheath.length_m == 1.38);
   const PicLikeModel other({{"sunlit_surface_potential_V", 5.0},
                             {"shadowed_surface_potential_V", -30.0},
                             {"wake_depth_V", 10.0}},

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "fields/field_data.h"
+#include "fields/synthetic/synthetic_grid.h"
+#include "fields/synthetic/synthetic_registry.h"
 #include "kernels/gpu/gpu_field.h"
 #include "kernels/gpu/gpu_propagate.h"
 
@@ -115,6 +117,26 @@ TEST_CASE("Texture modes against the CPU FP64 path on a sheath-like study grid",
   // 8-bit weights: worse than precise by orders of magnitude, yet bounded by the cell variation.
   CHECK(hardware.rms_e_rel > 10.0 * precise.rms_e_rel);
   CHECK(hardware.max_e_rel < 0.05);
+}
+
+// The realistic case docs/field-format.md quotes: the synthetic pic-like field on the study grid.
+TEST_CASE("Texture modes against the CPU FP64 path on the pic-like field", "[gpu]") {
+  const auto model = make_synthetic_model("pic-like", nlohmann::json::object(), 14.0);
+  const FieldData field = generate_synthetic_field(*model, study_grid());
+  const std::vector<Vec3> points = random_points(100000);
+  const GridField cpu = field.view();
+  const ErrorStats precise =
+      compare(cpu, sample_field_gpu(cpu, TextureMode::kPrecise, points), points);
+  const ErrorStats hardware =
+      compare(cpu, sample_field_gpu(cpu, TextureMode::kHardwareLinear, points), points);
+  std::printf("pic-like texture error vs CPU FP64 (1e5 points): precise |dE|/|E| max %.2e rms "
+              "%.2e, |dphi| max %.2e V; hardware-linear |dE|/|E| max %.2e rms %.2e, |dphi| max "
+              "%.2e V\n",
+              precise.max_e_rel, precise.rms_e_rel, precise.max_phi_abs, hardware.max_e_rel,
+              hardware.rms_e_rel, hardware.max_phi_abs);
+  CHECK(precise.max_e_rel < 1e-5);
+  CHECK(precise.max_phi_abs < 1e-5);
+  CHECK(hardware.rms_e_rel > 10.0 * precise.rms_e_rel);
 }
 
 TEST_CASE("GPU propagation through the texture matches the CPU grid path", "[gpu]") {

@@ -14,6 +14,7 @@
 
 #include "fields/formats/csv_import.h"
 #include "host/common/errors.h"
+#include "tests/support/temp_dir.h"
 
 namespace eglider {
 namespace {
@@ -21,22 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("eglider-csv-" +
-            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "-" +
-            std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
+using testing::TempDir;
 
 double analytic(int component, double x, double y, double z) {
   static const double k[4][4] = {{0.7, 0.11, -0.23, 0.05},
@@ -99,7 +85,7 @@ void require_refusal(const std::string& path, const std::vector<std::string>& ph
 }
 
 TEST_CASE("CSV: shuffled rows and reordered columns import like the ordered file", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-csv");
   const std::vector<Row> rows = grid_rows();
   const std::string ordered = write(dir, "ordered.csv", csv_text(kHeader, rows));
 
@@ -141,7 +127,7 @@ TEST_CASE("CSV: shuffled rows and reordered columns import like the ordered file
 }
 
 TEST_CASE("CSV: malformed files are refused with the file and line named", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-csv");
   const std::vector<Row> rows = grid_rows();
 
   require_refusal(write(dir, "missing_column.csv", csv_text("x,y,z,Ex,Ey,Ez", rows)),

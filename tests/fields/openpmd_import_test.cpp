@@ -16,6 +16,7 @@
 
 #include "fields/formats/openpmd_import.h"
 #include "host/common/errors.h"
+#include "tests/support/temp_dir.h"
 
 namespace eglider {
 namespace {
@@ -23,22 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("eglider-openpmd-" +
-            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "-" +
-            std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
+using testing::TempDir;
 
 // Closes an HDF5 identifier.
 class Id {
@@ -315,7 +301,7 @@ void require_refusal(const std::string& path, const std::vector<std::string>& ph
 
 TEST_CASE("openPMD: WarpX C order, legacy F order and any axis permutation import alike",
           "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   FileSpec warpx;  // dataOrder C, axisLabels (z, y, x), fixed-length strings
   FileSpec legacy = warpx;
   legacy.data_order = "F";  // axisLabels (x, y, z), everything stored fastest first
@@ -376,7 +362,7 @@ TEST_CASE("openPMD: WarpX C order, legacy F order and any axis permutation impor
 }
 
 TEST_CASE("openPMD: float32 datasets are converted", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   FileSpec s;
   s.float32 = true;
   s.e_unit_si = 1.0;
@@ -390,7 +376,7 @@ TEST_CASE("openPMD: float32 datasets are converted", "[import]") {
 }
 
 TEST_CASE("openPMD: constant record components, with shape in dataOrder", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   for (const char* order : {"C", "F"}) {
     FileSpec s;
     s.data_order = order;
@@ -409,7 +395,7 @@ TEST_CASE("openPMD: constant record components, with shape in dataOrder", "[impo
 }
 
 TEST_CASE("openPMD: Yee-staggered components are interpolated onto phi's nodes", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   SECTION("Yee E, nodal phi: the first node along every axis goes") {
     // Positions are stored per dimension, so each layout stores them in another order.
     for (const auto& [order, axes] :
@@ -467,7 +453,7 @@ TEST_CASE("openPMD: Yee-staggered components are interpolated onto phi's nodes",
 }
 
 TEST_CASE("openPMD: iteration choice, groupBased and fileBased", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   FileSpec s;
   s.iterations = {100, 200};
   write_openpmd(dir.file("series.h5"), s);
@@ -499,7 +485,7 @@ TEST_CASE("openPMD: iteration choice, groupBased and fileBased", "[import]") {
 }
 
 TEST_CASE("openPMD: malformed meshes are refused with the file and the object named", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   auto refused = [&](const std::string& name, const FileSpec& s,
                      const std::vector<std::string>& phrases) {
     write_openpmd(dir.file(name), s);
@@ -562,7 +548,7 @@ TEST_CASE("openPMD: malformed meshes are refused with the file and the object na
 }
 
 TEST_CASE("openPMD: a dataset claiming 10^12 points is refused before any allocation", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   FileSpec s;
   s.huge_e_y = true;
   write_openpmd(dir.file("huge.h5"), s);
@@ -572,7 +558,7 @@ TEST_CASE("openPMD: a dataset claiming 10^12 points is refused before any alloca
 }
 
 TEST_CASE("openPMD: files that are not openPMD, empty, truncated or missing", "[import]") {
-  TempDir dir;
+  TempDir dir("eglider-openpmd");
   const std::string text = dir.file("field.csv");
   std::ofstream(text) << "x,y,z,Ex,Ey,Ez,phi\n";
   require_refusal(text, {"not an HDF5 file"});

@@ -11,6 +11,7 @@
 
 #include "fields/formats/vti_export.h"
 #include "host/common/errors.h"
+#include "tests/support/temp_dir.h"
 
 namespace eglider {
 namespace {
@@ -18,22 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("eglider-vti-" +
-            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + "-" +
-            std::to_string(counter++));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
+using testing::TempDir;
 
 // 3 x 2 x 4 nodes; node n holds {n + 0.125, -n, 1e-7 * n, 100 + n / 3}.
 FieldData small_field(bool synthetic) {
@@ -97,7 +83,7 @@ std::string decoded_string_array(const std::string& xml, const std::string& name
 }
 
 TEST_CASE("VTI export writes ImageData with RIC origin and every value in VTK order", "[export]") {
-  TempDir dir;
+  TempDir dir("eglider-vti");
   const FieldData field = small_field(true);
   const std::string path = dir.file("field.vti");
   export_vti(field, path);
@@ -144,7 +130,7 @@ TEST_CASE("VTI export writes ImageData with RIC origin and every value in VTK or
 
 TEST_CASE("VTI export of an imported field has no synthetic note and bad paths are input errors",
           "[export]") {
-  TempDir dir;
+  TempDir dir("eglider-vti");
   FieldData field = small_field(false);
   field.geometry.symmetry = FieldSymmetry::kNone;
   const std::string path = dir.file("imported.vti");

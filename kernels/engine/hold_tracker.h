@@ -1,0 +1,33 @@
+#pragma once
+// Hover-hold bookkeeping along one trajectory, as a propagation observer: first exit from the hold
+// sphere, minimum altitude above the body and maximum excursion from the hold centre. Evaluated at
+// accepted steps, so the exit time is resolved to one step (bound it with propagation.max_step).
+#include "kernels/physics/hd.h"
+#include "kernels/physics/state.h"
+
+namespace eglider {
+
+struct HoldRegion {
+  Vec3 center_m;
+  double radius_m;
+};
+
+struct HoldTracker {
+  HoldRegion hold;
+  double body_radius_m;
+  double first_exit_s = -1.0;  // < 0: never left
+  double min_altitude_m = 1e300;
+  double max_excursion_m = 0.0;
+
+  template <int N>
+  EGLIDER_HD void operator()(double t_s, const StateVector<N>& state) {
+    const Vec3 r = position_m(state);
+    const double altitude = norm(r) - body_radius_m;
+    const double excursion = norm(r - hold.center_m);
+    min_altitude_m = altitude < min_altitude_m ? altitude : min_altitude_m;
+    max_excursion_m = excursion > max_excursion_m ? excursion : max_excursion_m;
+    if (first_exit_s < 0.0 && excursion > hold.radius_m) first_exit_s = t_s;
+  }
+};
+
+}  // namespace eglider

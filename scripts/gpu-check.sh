@@ -10,6 +10,9 @@ status=0
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv | tee "$out_dir/gpu.txt"
 ctest --test-dir "$build_dir" -L gpu --output-on-failure 2>&1 | tee "$out_dir/ctest-gpu.log" \
   || status=1
+# The test binary itself prints the measured CPU-GPU differences and texture errors.
+"$build_dir/tests/gpu/gpu_tests" --durations yes > "$out_dir/gpu-tests.log" 2>&1 || status=1
+grep -E "^(GPU tests on|rk4|dopri5|texture|pic-like)" "$out_dir/gpu-tests.log"
 for tool in memcheck racecheck initcheck; do
   compute-sanitizer --tool "$tool" --error-exitcode 99 "$build_dir/tests/gpu/gpu_tests" \
     > "$out_dir/sanitizer-$tool.log" 2>&1 || status=1

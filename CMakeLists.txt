@@ -55,10 +55,10 @@ add_library(eglider_core INTERFACE)
 target_include_directories(eglider_core INTERFACE ${CMAKE_SOURCE_DIR})
 target_compile_features(eglider_core INTERFACE cxx_std_17)
 
-add_subdirectory(host)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(kernels/gpu)
 endif()
+add_subdirectory(host)
 
 enable_testing()
 add_subdirectory(tests)

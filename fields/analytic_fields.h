@@ -29,4 +29,10 @@ struct UniformField {
   EGLIDER_HD double domain_distance_m(Vec3) const { return kUnboundedDomain_m; }
 };
 
+// The field-scale dispersion: every field type offers scaled(field, factor).
+EGLIDER_HD NoField scaled(NoField field, double) { return field; }
+EGLIDER_HD UniformField scaled(UniformField field, double factor) {
+  return {factor * field.e_field_V_m};
+}
+
 }  // namespace eglider

@@ -44,4 +44,9 @@ struct GridField {
   }
 };
 
+EGLIDER_HD GridField scaled(GridField field, double factor) {
+  field.scale *= factor;
+  return field;
+}
+
 }  // namespace eglider

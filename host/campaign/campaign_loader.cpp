@@ -204,6 +204,7 @@ SpacecraftSection parse_spacecraft(const TomlTableReader& r) {
   }
   s.charge_C = charge ? *charge : charge_to_mass.value_or(0.0) * s.mass_kg;
   s.charge_to_mass_C_kg = charge_to_mass ? *charge_to_mass : s.charge_C / s.mass_kg;
+  s.charge_given_as_ratio = charge_to_mass.has_value();
 
   s.srp = read_choice(r, "srp", kSrpChoices, SrpChoice::kCannonball);
   if (s.srp == SrpChoice::kCannonball) {

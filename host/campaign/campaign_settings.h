@@ -46,6 +46,7 @@ struct SpacecraftSection {
   // Exactly one of charge_C and charge_to_mass_C_kg is given in the file; both are resolved here.
   double charge_C;
   double charge_to_mass_C_kg;
+  bool charge_given_as_ratio;  // the file gave charge_to_mass: Q/M stays fixed if M is dispersed
   SrpChoice srp;
   double c_abs;
   double c_spec;
@@ -107,7 +108,8 @@ struct DispersionSpec {
   std::vector<double> low;
   std::vector<double> high;
   std::vector<double> values;
-  int line;  // source line, for later messages
+  bool latin_hypercube = false;  // stratify each component over the campaign's samples
+  int line;                      // source line, for later messages
 };
 
 struct CampaignSettings {

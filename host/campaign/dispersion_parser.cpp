@@ -41,6 +41,7 @@ const std::vector<KeySpec> kDispersionKeys{
     {"low", "lower bound"},
     {"high", "upper bound"},
     {"values", "the values to draw from"},
+    {"latin_hypercube", "stratify the samples (Latin hypercube sampling): true or false"},
 };
 
 std::string joined(const std::vector<std::string_view>& names) {
@@ -182,7 +183,9 @@ const DistributionRule& read_distribution(const TomlTableReader& r) {
 
 void check_parameters(const TomlTableReader& r, const DistributionRule& rule) {
   for (const KeySpec& key : kDispersionKeys) {
-    if (key.name == "target" || key.name == "distribution" || !r.has(key.name))
+    const bool any_distribution =
+        key.name == "target" || key.name == "distribution" || key.name == "latin_hypercube";
+    if (any_distribution || !r.has(key.name))
       continue;
     const auto& allowed = rule.parameters;
     if (std::find(allowed.begin(), allowed.end(), key.name) == allowed.end()) {
@@ -265,6 +268,12 @@ DispersionSpec parse_dispersion(const TomlTableReader& r, const CampaignSettings
   }
   if (r.has("values"))
     spec.values = read_values(r, *target);
+  if (r.has("latin_hypercube")) {
+    const toml::value<bool>* flag = r.node("latin_hypercube")->as_boolean();
+    if (flag == nullptr)
+      r.fail("latin_hypercube", "expected true or false");
+    spec.latin_hypercube = flag->get();
+  }
   return spec;
 }
 

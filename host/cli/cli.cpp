@@ -7,6 +7,7 @@
 #include "build_info.h"
 #include "host/cli/field_command.h"
 #include "host/cli/propagate_command.h"
+#include "host/cli/run_command.h"
 #include "host/cli/validate_command.h"
 #include "host/common/errors.h"
 
@@ -24,6 +25,8 @@ int run_cli(int argc, char** argv) {
   add_validate_command(app, validate);
   FieldOptions field;
   add_field_command(app, field);
+  RunOptions run;
+  add_run_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -35,6 +38,7 @@ int run_cli(int argc, char** argv) {
     if (app.got_subcommand("propagate")) return run_propagate_command(propagate);
     if (app.got_subcommand("validate")) return run_validate_command(validate);
     if (app.got_subcommand("field")) return run_field_command(app, field);
+    if (app.got_subcommand("run")) return run_run_command(run);
   } catch (const InputError& e) {
     std::cerr << "eglider: error: " << e.what() << '\n';
     return kExitBadInput;

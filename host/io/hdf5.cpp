@@ -289,6 +289,17 @@ Handle write_double_dataset(hid_t location, const std::string& name,
   return d;
 }
 
+Handle write_int_dataset(hid_t location, const std::string& name, const std::vector<hsize_t>& dims,
+                         const int* data) {
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle d(H5Dcreate2(location, name.c_str(), H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT,
+                      H5P_DEFAULT),
+           H5Dclose);
+  check_write(d.valid() ? H5Dwrite(d, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : -1,
+              "write dataset '" + name + "'");
+  return d;
+}
+
 void attach_dimension_scale(hid_t dataset, hid_t scale, const std::string& name, unsigned axis) {
   check_write(H5DSset_scale(scale, name.c_str()), "make dimension scale '" + name + "'");
   check_write(H5DSattach_scale(dataset, scale, axis), "attach dimension scale '" + name + "'");

@@ -62,6 +62,8 @@ void write_int_vector_attribute(hid_t object, const std::string& name,
                                 const std::vector<long long>& values);
 Handle write_double_dataset(hid_t location, const std::string& name,
                             const std::vector<hsize_t>& dims, const double* data);
+Handle write_int_dataset(hid_t location, const std::string& name, const std::vector<hsize_t>& dims,
+                         const int* data);
 // Marks `scale` as a dimension scale called `name` and attaches it to axis `axis` of `dataset`.
 void attach_dimension_scale(hid_t dataset, hid_t scale, const std::string& name, unsigned axis);
 

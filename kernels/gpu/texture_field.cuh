@@ -72,6 +72,11 @@ struct TextureField {
   }
 };
 
+EGLIDER_HD TextureField scaled(TextureField field, double factor) {
+  field.scale *= factor;
+  return field;
+}
+
 // Owns the CUDA array and texture object behind a TextureField.
 class DeviceTexture {
  public:

@@ -1,0 +1,24 @@
+#pragma once
+// Progress of a long run on stderr: a redrawn bar (samples, samples/s, ETA) on a terminal, one
+// line every few seconds in a pipe or log, nothing when quiet.
+#include <chrono>
+#include <mutex>
+
+namespace eglider {
+
+class ProgressReporter {
+ public:
+  ProgressReporter(long long total, bool quiet);
+  void update(long long done);
+  void finish();
+
+ private:
+  long long total_;
+  bool quiet_;
+  bool terminal_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_print_;
+  std::mutex mutex_;
+};
+
+}  // namespace eglider

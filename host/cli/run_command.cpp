@@ -1,0 +1,107 @@
+#include "host/cli/run_command.h"
+
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "default_campaign.h"
+#include "host/campaign/campaign_loader.h"
+#include "host/cli/cli.h"
+#include "host/cli/progress_reporter.h"
+#include "host/common/errors.h"
+#include "host/engine/campaign_runner.h"
+#include "host/propagation/field_description.h"
+
+namespace eglider {
+namespace {
+
+BackendChoice backend_of(const std::string& name, BackendChoice campaign_choice) {
+  if (name == "cpu") return BackendChoice::kCpu;
+  if (name == "gpu") return BackendChoice::kGpu;
+  return campaign_choice;
+}
+
+nlohmann::ordered_json summary_json(const CampaignRun& run, const std::string& output) {
+  nlohmann::ordered_json outcomes;
+  for (int k = 0; k < kSampleOutcomeCount; ++k)
+    outcomes[sample_outcome_name(static_cast<SampleOutcome>(k))] = run.summary.counts[k];
+  nlohmann::ordered_json json;
+  json["samples"] = run.summary.samples;
+  json["backend"] = run.info.backend;
+  json["device"] = run.info.device;
+  json["outcomes"] = outcomes;
+  json["hold_probability"] = run.summary.hold_probability.estimate;
+  json["hold_probability_ci95"] = {run.summary.hold_probability.low,
+                                   run.summary.hold_probability.high};
+  json["runtime_s"] = run.info.runtime_s;
+  json["samples_per_s"] = run.summary.samples / std::max(run.info.runtime_s, 1e-9);
+  json["seed"] = run.info.seed;
+  json["output"] = output;
+  return json;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, RunOptions& o) {
+  CLI::App* cmd = app.add_subcommand("run", "Run a Monte Carlo dispersion campaign");
+  cmd->add_option("campaign", o.campaign_path,
+                  "Campaign file (TOML); none: the built-in default campaign");
+  cmd->add_option("--backend", o.backend, "auto (GPU when present), gpu or cpu")
+      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+  cmd->add_option("--samples", o.samples, "Number of samples (default: the campaign's)")
+      ->check(CLI::Range(1LL, 10'000'000'000LL));
+  cmd->add_option("--seed", o.seed, "Random seed (default: the campaign's)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o.out, "Results file (default: <campaign name>-results.h5)");
+  cmd->add_option("--threads", o.threads, "CPU threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--texture", o.texture, "GPU field sampling: precise or hardware-linear")
+      ->check(CLI::IsMember({"precise", "hardware-linear"}));
+  cmd->add_flag("--json", o.json, "Print the summary as one JSON object");
+  cmd->add_flag("--quiet", o.quiet, "No progress output");
+}
+
+int run_run_command(const RunOptions& o) {
+  CampaignSettings settings = o.campaign_path.empty()
+                                  ? parse_campaign_toml(kDefaultCampaignToml, "<built-in default>")
+                                  : load_campaign_file(o.campaign_path);
+  RunRequest request;
+  request.backend = backend_of(o.backend, settings.campaign.backend);
+  request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
+  request.seed = o.seed >= 0 ? static_cast<unsigned long long>(o.seed) : settings.campaign.seed;
+  request.threads = o.threads;
+  request.texture_mode =
+      o.texture == "hardware-linear" ? TextureMode::kHardwareLinear : TextureMode::kPrecise;
+  settings.campaign.samples = request.samples;
+  settings.campaign.seed = request.seed;
+  const std::string output = o.out.empty() ? settings.campaign.name + "-results.h5" : o.out;
+
+  ProgressReporter reporter(request.samples, o.quiet || o.json);
+  const CampaignRun run = run_campaign(settings, request,
+                                       [&](long long done) { reporter.update(done); });
+  reporter.finish();
+  write_results_file(output, settings, run.field.get(), run.outputs, run.summary, run.info);
+
+  if (o.json) {
+    std::cout << summary_json(run, output).dump(2) << '\n';
+    return kExitSuccess;
+  }
+  const auto& p = run.summary.hold_probability;
+  std::cout << fmt::format("campaign  {} ({})\n", settings.campaign.name, settings.source_path)
+            << fmt::format("field     {}\n", field_summary_line(settings.field, run.field.get()))
+            << fmt::format("backend   {} on {}\n", run.info.backend, run.info.device)
+            << fmt::format("samples   {} (seed {})\n", run.summary.samples, run.info.seed);
+  for (int k = 0; k < kSampleOutcomeCount; ++k) {
+    std::cout << fmt::format("  {:<19}{}\n", sample_outcome_name(static_cast<SampleOutcome>(k)),
+                             run.summary.counts[k]);
+  }
+  std::cout << fmt::format("hold      P = {:.4f}, 95% Wilson interval [{:.4f}, {:.4f}]\n",
+                           p.estimate, p.low, p.high)
+            << fmt::format("runtime   {:.3f} s, {:.4g} samples/s\n", run.info.runtime_s,
+                           run.summary.samples / std::max(run.info.runtime_s, 1e-9))
+            << fmt::format("results   {}\n", output);
+  return kExitSuccess;
+}
+
+}  // namespace eglider

@@ -1,0 +1,23 @@
+#pragma once
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace eglider {
+
+struct RunOptions {
+  std::string campaign_path;  // empty: the built-in default campaign
+  std::string backend = "auto";
+  long long samples = 0;      // 0: the campaign's
+  long long seed = -1;        // < 0: the campaign's
+  std::string out;
+  int threads = 0;
+  std::string texture = "precise";
+  bool json = false;
+  bool quiet = false;
+};
+
+void add_run_command(CLI::App& app, RunOptions& options);
+int run_run_command(const RunOptions& options);
+
+}  // namespace eglider

@@ -1,0 +1,74 @@
+#include "host/engine/campaign_runner.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "host/campaign/dispersion_plan_factory.h"
+#include "host/campaign/model_factory.h"
+#include "host/common/errors.h"
+#include "host/engine/cpu_backend.h"
+#include "host/engine/engine_factory.h"
+#ifdef EGLIDER_HAVE_CUDA
+#include "kernels/gpu/gpu_engine.h"
+#include "kernels/gpu/gpu_propagate.h"
+#endif
+
+namespace eglider {
+
+bool gpu_backend_available(std::string* name) {
+#ifdef EGLIDER_HAVE_CUDA
+  GpuDevice device{};
+  if (!find_gpu_device(&device)) return false;
+  *name = device.name;
+  return true;
+#else
+  (void)name;
+  return false;
+#endif
+}
+
+CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& request,
+                         const ProgressCallback& progress) {
+  std::string gpu_name;
+  const bool have_gpu = request.backend != BackendChoice::kCpu && gpu_backend_available(&gpu_name);
+  if (request.backend == BackendChoice::kGpu && !have_gpu) {
+    throw InputError(
+        "--backend gpu: no CUDA device is available (or this build has no CUDA backend); use "
+        "--backend cpu or auto");
+  }
+  const EngineSettings engine = make_engine_settings(settings);
+  const CampaignField field = make_campaign_field(settings);
+  const DispersionPlan plan = make_dispersion_plan(settings, request.samples, request.seed);
+
+  CampaignRun run;
+  run.field = field.data;
+  run.outputs.resize(request.samples);
+  const auto start = std::chrono::steady_clock::now();
+  if (have_gpu) {
+#ifdef EGLIDER_HAVE_CUDA
+    GpuEngine gpu(engine, field.sampler, request.texture_mode, plan);
+    for (long long first = 0; first < request.samples; first += request.batch_size) {
+      const long long count = std::min(request.batch_size, request.samples - first);
+      gpu.run_batch(first, count, run.outputs.results.data() + first,
+                    run.outputs.draws.data() + first);
+      if (progress) progress(first + count);
+    }
+    run.info.backend = "gpu";
+    run.info.device = gpu_name;
+#endif
+  } else {
+    const int threads = request.threads > 0 ? request.threads : default_cpu_threads();
+    run_samples_cpu(engine, field, plan, 0, request.samples, threads, &run.outputs, progress);
+    run.info.backend = "cpu";
+    run.info.device = fmt::format("CPU, {} threads", threads);
+  }
+  run.info.runtime_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.info.seed = request.seed;
+  run.summary = summarize_outcomes(run.outputs.results);
+  return run;
+}
+
+}  // namespace eglider

@@ -1,0 +1,18 @@
+#pragma once
+// The CPU backend: the shared run_sample over all cores. Threads take chunks of sample indices
+// from a shared counter and write each sample's own slot, so results do not depend on the
+// thread count or on scheduling.
+#include "host/campaign/model_factory.h"
+#include "host/engine/sample_batch.h"
+#include "kernels/engine/engine_settings.h"
+
+namespace eglider {
+
+// Runs samples [first, first + count) into out->results/draws [0, count); threads <= 0: all cores.
+void run_samples_cpu(const EngineSettings& settings, const CampaignField& field,
+                     const DispersionPlan& plan, long long first, long long count, int threads,
+                     SampleOutputs* out, const ProgressCallback& progress);
+
+int default_cpu_threads();
+
+}  // namespace eglider

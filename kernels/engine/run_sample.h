@@ -1,0 +1,91 @@
+#pragma once
+// One Monte Carlo sample, start to finish: draw its parameters, build its models, propagate it
+// with the hold tracker, classify it. The CPU threads and the CUDA kernel both call run_sample.
+#include <cmath>
+
+#include "kernels/dispersion/dispersion_plan.h"
+#include "kernels/dispersion/draw_sample.h"
+#include "kernels/engine/engine_settings.h"
+#include "kernels/engine/sample_result.h"
+#include "kernels/physics/constants.h"
+
+namespace eglider {
+
+// The sample's value of a dispersible parameter: its draw when dispersed, else the nominal one.
+struct SampleParameters {
+  const SampleDraws& draws;
+  EGLIDER_HD bool dispersed(DispersionTargetId t) const {
+    return (draws.dispersed_mask >> static_cast<int>(t)) & 1u;
+  }
+  EGLIDER_HD double scalar(DispersionTargetId t, double nominal) const {
+    return dispersed(t) ? draws.value[static_cast<int>(t)][0] : nominal;
+  }
+  EGLIDER_HD Vec3 vector(DispersionTargetId t, Vec3 nominal) const {
+    const double* v = draws.value[static_cast<int>(t)];
+    return dispersed(t) ? Vec3{v[0], v[1], v[2]} : nominal;
+  }
+};
+
+struct SampleSetup {
+  DynamicsModel model;
+  TranslationalState initial;
+  double field_scale;
+};
+
+EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDraws& draws) {
+  using T = DispersionTargetId;
+  const SampleParameters p{draws};
+  const NominalParameters& n = s.nominal;
+  SampleSetup setup{s.nominal_model, {}, p.scalar(T::kFieldScale, n.field_scale)};
+  DynamicsModel& model = setup.model;
+
+  const double mass_kg = p.scalar(T::kMass, n.mass_kg);
+  if (p.dispersed(T::kChargeToMass)) {
+    model.charge_to_mass_C_kg = p.scalar(T::kChargeToMass, 0.0);
+  } else if (p.dispersed(T::kCharge) || n.charge_given_in_coulomb) {
+    model.charge_to_mass_C_kg = p.scalar(T::kCharge, n.charge_C) / mass_kg;
+  } else {
+    model.charge_to_mass_C_kg = n.charge_to_mass_C_kg;
+  }
+
+  double c_abs = p.scalar(T::kCAbs, n.c_abs);
+  double c_spec = p.scalar(T::kCSpec, n.c_spec);
+  double c_diff = p.scalar(T::kCDiff, n.c_diff);
+  normalize_optical(draws.dispersed_mask, &c_abs, &c_spec, &c_diff);
+  const double radius_m = p.scalar(T::kRadius, n.radius_m);
+  model.srp.acceleration_1au_m_s2 =
+      s.srp_enabled ? s.flux_1au_W_m2 / constants::kSpeedOfLight_m_s * constants::kPi *
+                          radius_m * radius_m * cannonball_factor({c_abs, c_spec, c_diff}) /
+                          mass_kg
+                    : 0.0;
+
+  HeliocentricOrbit& orbit = model.frame.orbit;
+  if (p.dispersed(T::kSemiMajorAxisAu)) {
+    // A dispersed heliocentric distance moves the body: N follows Kepler's third law.
+    const double a_m = p.scalar(T::kSemiMajorAxisAu, 0.0) * constants::kAstronomicalUnit_m;
+    orbit.semi_major_axis_m = a_m;
+    orbit.sun_mu_m3_s2 = constants::kSunGravitationalParameter_m3_s2;
+    orbit.mean_motion_rad_s = std::sqrt(orbit.sun_mu_m3_s2 / (a_m * a_m * a_m));
+  }
+  if (p.dispersed(T::kTrueAnomaly0Deg)) {
+    orbit.mean_anomaly0_rad = mean_from_true_anomaly(
+        p.scalar(T::kTrueAnomaly0Deg, 0.0) * constants::kPi / 180.0, orbit.eccentricity);
+  }
+  setup.initial = make_translational_state(p.vector(T::kInitialPosition, n.position_m),
+                                           p.vector(T::kInitialVelocity, n.velocity_m_s));
+  return setup;
+}
+
+template <class Field>
+EGLIDER_HD SampleResult run_sample(const EngineSettings& s, const Field& field,
+                                   const DispersionPlan& plan, long long index,
+                                   SampleDraws* draws_out) {
+  draw_sample(plan, index, draws_out);
+  const SampleSetup setup = make_sample_setup(s, *draws_out);
+  const TranslationalRhs<Field> rhs{setup.model, scaled(field, setup.field_scale)};
+  HoldTracker hold{s.hold, s.propagation.events.body_radius_m};
+  const auto run = propagate(rhs, s.propagation, setup.initial, hold);
+  return classify_sample(run, hold, s.propagation.duration_s);
+}
+
+}  // namespace eglider

@@ -15,7 +15,8 @@ build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 run: build
-	$(BUILD_DIR)/eglider propagate campaigns/reference.toml
+	$(BUILD_DIR)/eglider run --out default-results.h5
+	@echo "results: default-results.h5 (HDF5; layout in docs/results-format.md)"
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure --no-tests=error -j $(JOBS)

@@ -23,6 +23,14 @@ file(GLOB EGLIDER_FIELD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 eglider_add_catch_test(fields_tests SOURCES ${EGLIDER_FIELD_TEST_SOURCES}
                        LIBRARIES eglider_host)
 
+file(GLOB EGLIDER_DISPERSION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dispersion/*.cpp)
+eglider_add_catch_test(dispersion_tests SOURCES ${EGLIDER_DISPERSION_TEST_SOURCES}
+                       LIBRARIES eglider_host)
+
+file(GLOB EGLIDER_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
+eglider_add_catch_test(engine_tests SOURCES ${EGLIDER_ENGINE_TEST_SOURCES}
+                       LIBRARIES eglider_host)
+
 add_subdirectory(cli)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)

@@ -48,12 +48,12 @@ constexpr KindName kKindNames[] = {
 };
 
 // The parser resolves every parameter to the target's dimension; anything else is a caller's bug.
-void copy_components(const std::vector<double>& from, int dimension, double* to,
-                     const char* what) {
+void copy_components(const std::vector<double>& from, int dimension, double* to, const char* what) {
   if (from.size() != static_cast<std::size_t>(dimension))
-    throw std::logic_error(fmt::format("dispersion {} has {} components, expected {}", what,
-                                       from.size(), dimension));
-  for (int c = 0; c < dimension; ++c) to[c] = from[static_cast<std::size_t>(c)];
+    throw std::logic_error(
+        fmt::format("dispersion {} has {} components, expected {}", what, from.size(), dimension));
+  for (int c = 0; c < dimension; ++c)
+    to[c] = from[static_cast<std::size_t>(c)];
 }
 
 // The probability N(mean, sigma^2) gives [low, high], the same way draw_sample computes it.
@@ -132,14 +132,16 @@ class EntryBuilder {
     for (std::size_t i = 0; i < 3; ++i) {
       if (spec_.covariance[i].size() != 3)
         throw std::logic_error("dispersion covariance is not 3x3");
-      for (std::size_t j = 0; j < 3; ++j) covariance[i][j] = spec_.covariance[i][j];
+      for (std::size_t j = 0; j < 3; ++j)
+        covariance[i][j] = spec_.covariance[i][j];
     }
     const std::optional<Matrix3> factor = semidefinite_cholesky(covariance);
     if (!factor)
       fail("covariance is not positive semi-definite (its Cholesky factorisation fails)");
     entry.has_covariance = true;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) entry.cholesky[i][j] = (*factor)[i][j];
+      for (int j = 0; j < 3; ++j)
+        entry.cholesky[i][j] = (*factor)[i][j];
   }
 
   void check_truncation(const DispersionEntry& entry) const {
@@ -148,13 +150,15 @@ class EntryBuilder {
       const double low = entry.low[c], high = entry.high[c];
       if (sigma == 0.0) {
         if (mean < low || mean > high)
-          fail(fmt::format("sigma = 0 puts every draw at the mean {}, outside [low, high] = "
-                           "[{}, {}]",
-                           mean, low, high));
+          fail(
+              fmt::format("sigma = 0 puts every draw at the mean {}, outside [low, high] = "
+                          "[{}, {}]",
+                          mean, low, high));
       } else if (!(interval_probability(mean, sigma, low, high) > 0.0)) {
-        fail(fmt::format("[low, high] = [{}, {}] lies more than 37 sigma from the mean {} "
-                         "(sigma {}): N(mean, sigma^2) gives it no representable probability",
-                         low, high, mean, sigma));
+        fail(
+            fmt::format("[low, high] = [{}, {}] lies more than 37 sigma from the mean {} "
+                        "(sigma {}): N(mean, sigma^2) gives it no representable probability",
+                        low, high, mean, sigma));
       }
     }
   }
@@ -166,9 +170,10 @@ class EntryBuilder {
       throw std::logic_error("dispersion list values do not fill whole vectors");
     const std::size_t total = static_cast<std::size_t>(list_used) + count;
     if (total > static_cast<std::size_t>(kMaxListValues)) {
-      fail(fmt::format("the list values of all [[dispersion]] tables exceed the limit of {} "
-                       "numbers (a 3-vector counts 3): this table brings them to {}",
-                       kMaxListValues, total));
+      fail(
+          fmt::format("the list values of all [[dispersion]] tables exceed the limit of {} "
+                      "numbers (a 3-vector counts 3): this table brings them to {}",
+                      kMaxListValues, total));
     }
     entry.list_offset = list_used;
     entry.list_count = static_cast<int>(count / dimension);
@@ -191,8 +196,8 @@ DispersionPlan make_dispersion_plan(const CampaignSettings& settings, long long 
   plan.sample_count = sample_count;
   if (settings.dispersions.size() > static_cast<std::size_t>(kMaxDispersions)) {
     EntryBuilder(settings, kMaxDispersions)
-        .fail(fmt::format("at most {} [[dispersion]] tables per campaign (got {})",
-                          kMaxDispersions, settings.dispersions.size()));
+        .fail(fmt::format("at most {} [[dispersion]] tables per campaign (got {})", kMaxDispersions,
+                          settings.dispersions.size()));
   }
   int list_used = 0;
   for (std::size_t i = 0; i < settings.dispersions.size(); ++i) {
@@ -208,8 +213,7 @@ std::string dispersion_target_name(DispersionTargetId target) {
     if (entry.id == target)
       return std::string(entry.name);
   }
-  throw std::logic_error(
-      fmt::format("no dispersion target with id {}", static_cast<int>(target)));
+  throw std::logic_error(fmt::format("no dispersion target with id {}", static_cast<int>(target)));
 }
 
 std::optional<DispersionTargetId> dispersion_target_id(std::string_view name) {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "build_info.h"
+#include "host/cli/compare_command.h"
 #include "host/cli/field_command.h"
 #include "host/cli/propagate_command.h"
 #include "host/cli/run_command.h"
@@ -14,8 +15,9 @@
 namespace eglider {
 
 int run_cli(int argc, char** argv) {
-  CLI::App app{"eglider: Monte Carlo dispersion analysis of electrostatically actuated spacecraft "
-               "(E-Glider) hovering near small asteroids"};
+  CLI::App app{
+      "eglider: Monte Carlo dispersion analysis of electrostatically actuated spacecraft "
+      "(E-Glider) hovering near small asteroids"};
   app.set_version_flag("--version", std::string("eglider ") + build_info::kVersion + " (git " +
                                         build_info::kGitSha + ")");
   app.require_subcommand(1);
@@ -27,6 +29,8 @@ int run_cli(int argc, char** argv) {
   add_field_command(app, field);
   RunOptions run;
   add_run_command(app, run);
+  CompareOptions compare;
+  add_compare_command(app, compare);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -35,10 +39,16 @@ int run_cli(int argc, char** argv) {
     return code == 0 ? kExitSuccess : kExitBadInput;
   }
   try {
-    if (app.got_subcommand("propagate")) return run_propagate_command(propagate);
-    if (app.got_subcommand("validate")) return run_validate_command(validate);
-    if (app.got_subcommand("field")) return run_field_command(app, field);
-    if (app.got_subcommand("run")) return run_run_command(run);
+    if (app.got_subcommand("propagate"))
+      return run_propagate_command(propagate);
+    if (app.got_subcommand("validate"))
+      return run_validate_command(validate);
+    if (app.got_subcommand("field"))
+      return run_field_command(app, field);
+    if (app.got_subcommand("run"))
+      return run_run_command(run);
+    if (app.got_subcommand("compare"))
+      return run_compare_command(compare);
   } catch (const InputError& e) {
     std::cerr << "eglider: error: " << e.what() << '\n';
     return kExitBadInput;

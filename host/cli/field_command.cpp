@@ -66,15 +66,16 @@ int generate(const FieldOptions& o) {
     if (o.extent.size() != 6 || !(o.spacing_m > 0.0)) {
       throw InputError("--grid full needs --extent x0,x1,y0,y1,z0,z1 and --spacing S (m)");
     }
-    grid = full_domain_grid({o.extent[0], o.extent[1], o.extent[2], o.extent[3], o.extent[4],
-                             o.extent[5]},
-                            o.spacing_m);
+    grid = full_domain_grid(
+        {o.extent[0], o.extent[1], o.extent[2], o.extent[3], o.extent[4], o.extent[5]},
+        o.spacing_m);
   }
   const FieldData field = generate_synthetic_field(*model, grid);
   write_field(field, o.output);
-  if (!o.vti_output.empty()) export_vti(field, o.vti_output);
-  std::cout << fmt::format("wrote SYNTHETIC field '{}' ({} x {} x {} nodes) to {}\n",
-                           model->name(), grid.nodes[0], grid.nodes[1], grid.nodes[2], o.output);
+  if (!o.vti_output.empty())
+    export_vti(field, o.vti_output);
+  std::cout << fmt::format("wrote SYNTHETIC field '{}' ({} x {} x {} nodes) to {}\n", model->name(),
+                           grid.nodes[0], grid.nodes[1], grid.nodes[2], o.output);
   return kExitSuccess;
 }
 
@@ -92,7 +93,8 @@ int info(const FieldOptions& o) {
   Range components[4], magnitude;
   for (long long n = 0; n < field.node_count(); ++n) {
     const double* v = &field.nodes[4 * n];
-    for (int c = 0; c < 4; ++c) components[c].add(v[c]);
+    for (int c = 0; c < 4; ++c)
+      components[c].add(v[c]);
     magnitude.add(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
   }
   const Vec3 lo = g.grid_origin_m - g.body_center_grid_m;
@@ -110,7 +112,8 @@ int info(const FieldOptions& o) {
                                 g.body_center_grid_m.z};
   json["symmetry"] = symmetry_name(g.symmetry);
   const char* names[4] = {"E_x_V_m", "E_y_V_m", "E_z_V_m", "phi_V"};
-  for (int c = 0; c < 4; ++c) json["range"][names[c]] = {components[c].min, components[c].max};
+  for (int c = 0; c < 4; ++c)
+    json["range"][names[c]] = {components[c].min, components[c].max};
   json["range"]["abs_E_V_m"] = {magnitude.min, magnitude.max};
   json["model_parameters"] = field.metadata.model_parameters;
   json["plasma_parameters"] = field.metadata.plasma_parameters;
@@ -132,8 +135,7 @@ int info(const FieldOptions& o) {
     std::cout << fmt::format("{:<11} [{:.6g}, {:.6g}]\n", names[c], components[c].min,
                              components[c].max);
   }
-  std::cout << fmt::format("{:<11} [{:.6g}, {:.6g}]\n", "abs_E_V_m", magnitude.min,
-                           magnitude.max);
+  std::cout << fmt::format("{:<11} [{:.6g}, {:.6g}]\n", "abs_E_V_m", magnitude.min, magnitude.max);
   if (!field.metadata.model_parameters.empty())
     std::cout << "parameters  " << field.metadata.model_parameters.dump() << '\n';
   return kExitSuccess;
@@ -145,7 +147,8 @@ int sample(const FieldOptions& o) {
   const FieldGradientSample s = field.view().sample_with_gradient(r);
   const Vec3 e = s.value.e_field_V_m;
   nlohmann::ordered_json grad = nlohmann::ordered_json::array();
-  for (const auto& row : s.grad_e_V_m2.m) grad.push_back({row[0], row[1], row[2]});
+  for (const auto& row : s.grad_e_V_m2.m)
+    grad.push_back({row[0], row[1], row[2]});
   if (o.json) {
     nlohmann::ordered_json json;
     json["position"] = {r.x, r.y, r.z};
@@ -164,10 +167,11 @@ int sample(const FieldOptions& o) {
             << fmt::format("phi       {:.9g} V\n", s.value.potential_V);
   for (int i = 0; i < 3; ++i) {
     const auto& row = s.grad_e_V_m2.m[i];
-    std::cout << fmt::format("{}[{:.6g}, {:.6g}, {:.6g}] V/m^2\n", i == 0 ? "grad_E    " : "          ",
-                             row[0], row[1], row[2]);
+    std::cout << fmt::format("{}[{:.6g}, {:.6g}, {:.6g}] V/m^2\n",
+                             i == 0 ? "grad_E    " : "          ", row[0], row[1], row[2]);
   }
-  if (field.metadata.synthetic) std::cout << "note      SYNTHETIC field (not PIC data)\n";
+  if (field.metadata.synthetic)
+    std::cout << "note      SYNTHETIC field (not PIC data)\n";
   return kExitSuccess;
 }
 
@@ -222,7 +226,8 @@ void add_field_command(CLI::App& app, FieldOptions& o) {
   sample_cmd->add_flag("--json", o.json, "Print one JSON object");
   add_placement_options(sample_cmd, o);
 
-  CLI::App* convert_cmd = field->add_subcommand("convert", "Convert a field file (.h5 or .vti out)");
+  CLI::App* convert_cmd =
+      field->add_subcommand("convert", "Convert a field file (.h5 or .vti out)");
   convert_cmd->add_option("input", o.input, "Field file to read")->required();
   convert_cmd->add_option("output", o.output, "Output: .h5 (eglider) or .vti (ParaView)")
       ->required();
@@ -231,9 +236,12 @@ void add_field_command(CLI::App& app, FieldOptions& o) {
 
 int run_field_command(const CLI::App& app, const FieldOptions& o) {
   const CLI::App* field = app.get_subcommand("field");
-  if (field->got_subcommand("generate")) return generate(o);
-  if (field->got_subcommand("info")) return info(o);
-  if (field->got_subcommand("sample")) return sample(o);
+  if (field->got_subcommand("generate"))
+    return generate(o);
+  if (field->got_subcommand("info"))
+    return info(o);
+  if (field->got_subcommand("sample"))
+    return sample(o);
   return convert(o);
 }
 

@@ -1,3 +1,5 @@
 #include "host/cli/cli.h"
 
-int main(int argc, char** argv) { return eglider::run_cli(argc, argv); }
+int main(int argc, char** argv) {
+  return eglider::run_cli(argc, argv);
+}

@@ -14,11 +14,13 @@ ProgressReporter::ProgressReporter(long long total, bool quiet)
       last_print_(start_) {}
 
 void ProgressReporter::update(long long done) {
-  if (quiet_) return;
+  if (quiet_)
+    return;
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   const double since_print = std::chrono::duration<double>(now - last_print_).count();
-  if (since_print < (terminal_ ? 0.2 : 5.0) && done < total_) return;
+  if (since_print < (terminal_ ? 0.2 : 5.0) && done < total_)
+    return;
   last_print_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
@@ -30,14 +32,15 @@ void ProgressReporter::update(long long done) {
     std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld samples  %.3g samples/s  ETA %.0f s ", filled,
                  "##############################", width - filled, "", done, total_, rate, eta);
   } else {
-    std::fprintf(stderr, "progress: %lld/%lld samples (%.1f%%), %.3g samples/s, ETA %.0f s\n",
-                 done, total_, 100.0 * fraction, rate, eta);
+    std::fprintf(stderr, "progress: %lld/%lld samples (%.1f%%), %.3g samples/s, ETA %.0f s\n", done,
+                 total_, 100.0 * fraction, rate, eta);
   }
   std::fflush(stderr);
 }
 
 void ProgressReporter::finish() {
-  if (!quiet_ && terminal_) std::fprintf(stderr, "\n");
+  if (!quiet_ && terminal_)
+    std::fprintf(stderr, "\n");
 }
 
 }  // namespace eglider

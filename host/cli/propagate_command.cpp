@@ -17,9 +17,12 @@
 namespace eglider {
 namespace {
 
-nlohmann::ordered_json vec3_json(Vec3 v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
+nlohmann::ordered_json vec3_json(Vec3 v) {
+  return nlohmann::ordered_json::array({v.x, v.y, v.z});
+}
 
-nlohmann::ordered_json propagate_json(const CampaignSettings& settings, const NominalTrajectory& run) {
+nlohmann::ordered_json propagate_json(const CampaignSettings& settings,
+                                      const NominalTrajectory& run) {
   const auto& result = run.result;
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   if (result.has_event) {
@@ -73,7 +76,8 @@ void write_csv(AtomicFile& file, const NominalTrajectory& run) {
   out << "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n";
   for (const TrajectoryPoint& p : run.points) {
     out << fmt::format("{:.17g}", p.t_s);
-    for (double value : p.state.y) out << fmt::format(",{:.17g}", value);
+    for (double value : p.state.y)
+      out << fmt::format(",{:.17g}", value);
     out << '\n';
   }
   file.commit();
@@ -105,9 +109,11 @@ int run_propagate_command(const PropagateOptions& options) {
   const CampaignSettings settings = load_campaign_file(options.campaign_path);
   // Open the CSV before the run so a bad path fails fast, before any work.
   std::unique_ptr<AtomicFile> csv;
-  if (!options.csv_path.empty()) csv = std::make_unique<AtomicFile>(options.csv_path);
+  if (!options.csv_path.empty())
+    csv = std::make_unique<AtomicFile>(options.csv_path);
   const NominalTrajectory run = propagate_nominal(settings, csv ? options.every : 0);
-  if (csv) write_csv(*csv, run);
+  if (csv)
+    write_csv(*csv, run);
   if (options.json) {
     std::cout << propagate_json(settings, run).dump(2) << '\n';
   } else {

@@ -17,8 +17,10 @@ namespace eglider {
 namespace {
 
 BackendChoice backend_of(const std::string& name, BackendChoice campaign_choice) {
-  if (name == "cpu") return BackendChoice::kCpu;
-  if (name == "gpu") return BackendChoice::kGpu;
+  if (name == "cpu")
+    return BackendChoice::kCpu;
+  if (name == "gpu")
+    return BackendChoice::kGpu;
   return campaign_choice;
 }
 
@@ -78,8 +80,8 @@ int run_run_command(const RunOptions& o) {
   const std::string output = o.out.empty() ? settings.campaign.name + "-results.h5" : o.out;
 
   ProgressReporter reporter(request.samples, o.quiet || o.json);
-  const CampaignRun run = run_campaign(settings, request,
-                                       [&](long long done) { reporter.update(done); });
+  const CampaignRun run =
+      run_campaign(settings, request, [&](long long done) { reporter.update(done); });
   reporter.finish();
   write_results_file(output, settings, run.field.get(), run.outputs, run.summary, run.info);
 

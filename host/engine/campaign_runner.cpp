@@ -20,7 +20,8 @@ namespace eglider {
 bool gpu_backend_available(std::string* name) {
 #ifdef EGLIDER_HAVE_CUDA
   GpuDevice device{};
-  if (!find_gpu_device(&device)) return false;
+  if (!find_gpu_device(&device))
+    return false;
   *name = device.name;
   return true;
 #else
@@ -53,7 +54,8 @@ CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& req
       const long long count = std::min(request.batch_size, request.samples - first);
       gpu.run_batch(first, count, run.outputs.results.data() + first,
                     run.outputs.draws.data() + first);
-      if (progress) progress(first + count);
+      if (progress)
+        progress(first + count);
     }
     run.info.backend = "gpu";
     run.info.device = gpu_name;

@@ -5,7 +5,8 @@
 namespace eglider {
 
 ProportionInterval wilson_interval(long long k, long long n, double z) {
-  if (n <= 0) return {0.0, 0.0, 1.0};
+  if (n <= 0)
+    return {0.0, 0.0, 1.0};
   const double nd = static_cast<double>(n);
   const double p = static_cast<double>(k) / nd;
   const double z2 = z * z;
@@ -18,21 +19,29 @@ ProportionInterval wilson_interval(long long k, long long n, double z) {
 OutcomeSummary summarize_outcomes(const std::vector<SampleResult>& results) {
   OutcomeSummary summary;
   summary.samples = static_cast<long long>(results.size());
-  for (const SampleResult& r : results) ++summary.counts[static_cast<int>(r.outcome)];
-  summary.hold_probability = wilson_interval(
-      summary.counts[static_cast<int>(SampleOutcome::kHeld)], summary.samples);
+  for (const SampleResult& r : results)
+    ++summary.counts[static_cast<int>(r.outcome)];
+  summary.hold_probability =
+      wilson_interval(summary.counts[static_cast<int>(SampleOutcome::kHeld)], summary.samples);
   return summary;
 }
 
 const char* sample_outcome_name(SampleOutcome outcome) {
   switch (outcome) {
-    case SampleOutcome::kHeld: return "held";
-    case SampleOutcome::kLostHold: return "lost_hold";
-    case SampleOutcome::kImpact: return "impact";
-    case SampleOutcome::kEscape: return "escape";
-    case SampleOutcome::kLeftField: return "left_field";
-    case SampleOutcome::kNonFinite: return "nonfinite";
-    case SampleOutcome::kIntegratorFailure: return "integrator_failure";
+    case SampleOutcome::kHeld:
+      return "held";
+    case SampleOutcome::kLostHold:
+      return "lost_hold";
+    case SampleOutcome::kImpact:
+      return "impact";
+    case SampleOutcome::kEscape:
+      return "escape";
+    case SampleOutcome::kLeftField:
+      return "left_field";
+    case SampleOutcome::kNonFinite:
+      return "nonfinite";
+    case SampleOutcome::kIntegratorFailure:
+      return "integrator_failure";
   }
   return "unknown";
 }

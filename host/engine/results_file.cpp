@@ -37,7 +37,8 @@ template <class Get>
 void write_scalar_series(hid_t group, const char* name, const SampleOutputs& o, const char* units,
                          const char* long_name, Get get) {
   std::vector<double> values(o.results.size());
-  for (size_t i = 0; i < values.size(); ++i) values[i] = get(o.results[i]);
+  for (size_t i = 0; i < values.size(); ++i)
+    values[i] = get(o.results[i]);
   h5::Handle d = h5::write_double_dataset(group, name, {values.size()}, values.data());
   h5::write_string_attribute(d, "units", units);
   h5::write_string_attribute(d, "long_name", long_name);
@@ -69,17 +70,21 @@ void write_parameters(hid_t samples, const SampleOutputs& o) {
   for (int id = 0; id < static_cast<int>(targets.size()); ++id) {
     const DispersionTarget& target = targets[id];
     const unsigned bit = dispersion_bit(static_cast<DispersionTargetId>(id));
-    if (o.draws.empty() || !(o.draws[0].dispersed_mask & bit)) continue;
+    if (o.draws.empty() || !(o.draws[0].dispersed_mask & bit))
+      continue;
     const size_t n = o.draws.size();
     const size_t dim = static_cast<size_t>(target.dimension);
     std::vector<double> values(n * dim);
     for (size_t i = 0; i < n; ++i)
-      for (size_t c = 0; c < dim; ++c) values[i * dim + c] = o.draws[i].value[id][c];
+      for (size_t c = 0; c < dim; ++c)
+        values[i * dim + c] = o.draws[i].value[id][c];
     std::vector<hsize_t> dims = {n};
-    if (dim == 3) dims.push_back(3);
+    if (dim == 3)
+      dims.push_back(3);
     // Dots do not nest groups: "initial.position" -> "initial_position".
     std::string name(target.name);
-    for (char& ch : name) ch = ch == '.' ? '_' : ch;
+    for (char& ch : name)
+      ch = ch == '.' ? '_' : ch;
     h5::Handle d = h5::write_double_dataset(params, name, dims, values.data());
     h5::write_string_attribute(d, "units", kTargetUnits[id]);
     h5::write_string_attribute(d, "target", std::string(target.name));
@@ -109,9 +114,10 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
 
   h5::Handle samples = h5::create_group(file, "samples");
   std::vector<int> outcome(o.results.size());
-  for (size_t i = 0; i < outcome.size(); ++i) outcome[i] = static_cast<int>(o.results[i].outcome);
-  h5::Handle outcome_set = h5::write_int_dataset(samples, "outcome", {outcome.size()},
-                                                 outcome.data());
+  for (size_t i = 0; i < outcome.size(); ++i)
+    outcome[i] = static_cast<int>(o.results[i].outcome);
+  h5::Handle outcome_set =
+      h5::write_int_dataset(samples, "outcome", {outcome.size()}, outcome.data());
   std::string names;
   for (int k = 0; k < kSampleOutcomeCount; ++k)
     names += (k ? "," : "") + std::string(sample_outcome_name(static_cast<SampleOutcome>(k)));
@@ -134,10 +140,9 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
   h5::Handle summary_group = h5::create_group(file, "summary");
   h5::write_double_attribute(summary_group, "samples", static_cast<double>(summary.samples));
   for (int k = 0; k < kSampleOutcomeCount; ++k) {
-    h5::write_double_attribute(summary_group,
-                               std::string("count_") +
-                                   sample_outcome_name(static_cast<SampleOutcome>(k)),
-                               static_cast<double>(summary.counts[k]));
+    h5::write_double_attribute(
+        summary_group, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k)),
+        static_cast<double>(summary.counts[k]));
   }
   h5::write_double_attribute(summary_group, "hold_probability", summary.hold_probability.estimate);
   h5::write_double_vector_attribute(summary_group, "hold_probability_ci95",

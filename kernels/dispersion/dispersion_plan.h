@@ -12,18 +12,18 @@ namespace eglider {
 // bit in SampleDraws::dispersed_mask. (Named ...Id: eglider::DispersionTarget is the host's
 // name-and-dimension record.)
 enum class DispersionTargetId : int {
-  kInitialPosition,   // m, RIC, 3 components
-  kInitialVelocity,   // m/s, RIC, 3 components
-  kCharge,            // C
-  kChargeToMass,      // C/kg
-  kMass,              // kg
-  kRadius,            // m
-  kCAbs,              // absorbed fraction
-  kCSpec,             // specular fraction
-  kCDiff,             // diffuse fraction
-  kFieldScale,        // multiplier on E and phi
-  kSemiMajorAxisAu,   // AU
-  kTrueAnomaly0Deg,   // deg
+  kInitialPosition,  // m, RIC, 3 components
+  kInitialVelocity,  // m/s, RIC, 3 components
+  kCharge,           // C
+  kChargeToMass,     // C/kg
+  kMass,             // kg
+  kRadius,           // m
+  kCAbs,             // absorbed fraction
+  kCSpec,            // specular fraction
+  kCDiff,            // diffuse fraction
+  kFieldScale,       // multiplier on E and phi
+  kSemiMajorAxisAu,  // AU
+  kTrueAnomaly0Deg,  // deg
   kCount
 };
 constexpr int kDispersionTargetCount = static_cast<int>(DispersionTargetId::kCount);

@@ -33,9 +33,9 @@ EGLIDER_HD double truncated_standard_normal(double a, double b, double u) {
 
 // N(mean, sigma^2) restricted to [low, high]. The clamp only absorbs the last-bit rounding of
 // the inversion, so every draw is inside the bounds exactly.
-EGLIDER_HD double truncated_normal(double mean, double sigma, double low, double high,
-                                   double u) {
-  if (sigma == 0.0) return clamp_to(mean, low, high);
+EGLIDER_HD double truncated_normal(double mean, double sigma, double low, double high, double u) {
+  if (sigma == 0.0)
+    return clamp_to(mean, low, high);
   const double a = add_rn(low, -mean) / sigma;
   const double b = add_rn(high, -mean) / sigma;
   return clamp_to(madd(sigma, truncated_standard_normal(a, b, u), mean), low, high);
@@ -73,11 +73,13 @@ EGLIDER_HD void draw_entry(const DispersionPlan& plan, const DispersionEntry& en
   switch (entry.kind) {
     case DistributionKind::kNormal: {
       double z[3] = {0.0, 0.0, 0.0};
-      for (int c = 0; c < dimension; ++c) z[c] = normal_quantile(u[c]);
+      for (int c = 0; c < dimension; ++c)
+        z[c] = normal_quantile(u[c]);
       for (int c = 0; c < dimension; ++c) {
         if (entry.has_covariance) {
           double x = entry.mean[c];
-          for (int j = 0; j <= c; ++j) x = madd(entry.cholesky[c][j], z[j], x);
+          for (int j = 0; j <= c; ++j)
+            x = madd(entry.cholesky[c][j], z[j], x);
           out[c] = x;
         } else {
           out[c] = madd(entry.sigma[c], z[c], entry.mean[c]);
@@ -99,14 +101,17 @@ EGLIDER_HD void draw_entry(const DispersionPlan& plan, const DispersionEntry& en
       break;
     case DistributionKind::kList: {
       if (u[0] != u[0]) {
-        for (int c = 0; c < dimension; ++c) out[c] = u[0];
+        for (int c = 0; c < dimension; ++c)
+          out[c] = u[0];
         break;
       }
       // u < 1, but u * count can round up to count.
       int choice = static_cast<int>(mul_rn(u[0], static_cast<double>(entry.list_count)));
-      if (choice >= entry.list_count) choice = entry.list_count - 1;
+      if (choice >= entry.list_count)
+        choice = entry.list_count - 1;
       const double* values = plan.list_values + entry.list_offset + choice * dimension;
-      for (int c = 0; c < dimension; ++c) out[c] = values[c];
+      for (int c = 0; c < dimension; ++c)
+        out[c] = values[c];
       break;
     }
   }
@@ -114,7 +119,8 @@ EGLIDER_HD void draw_entry(const DispersionPlan& plan, const DispersionEntry& en
 
 EGLIDER_HD void draw_sample(const DispersionPlan& plan, long long sample_index, SampleDraws* out) {
   for (int t = 0; t < kDispersionTargetCount; ++t)
-    for (int c = 0; c < 3; ++c) out->value[t][c] = 0.0;
+    for (int c = 0; c < 3; ++c)
+      out->value[t][c] = 0.0;
   out->dispersed_mask = 0u;
   for (int e = 0; e < plan.entry_count; ++e) {
     const DispersionEntry& entry = plan.entries[e];
@@ -141,7 +147,8 @@ EGLIDER_HD void normalize_optical(unsigned dispersed_mask, double* c_abs, double
   const bool dispersed[3] = {(dispersed_mask & dispersion_bit(DispersionTargetId::kCAbs)) != 0u,
                              (dispersed_mask & dispersion_bit(DispersionTargetId::kCSpec)) != 0u,
                              (dispersed_mask & dispersion_bit(DispersionTargetId::kCDiff)) != 0u};
-  if (!dispersed[0] && !dispersed[1] && !dispersed[2]) return;
+  if (!dispersed[0] && !dispersed[1] && !dispersed[2])
+    return;
   double dispersed_sum = 0.0;
   double fixed_sum = 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -155,7 +162,8 @@ EGLIDER_HD void normalize_optical(unsigned dispersed_mask, double* c_abs, double
   if (dispersed_sum < 1.0 && fixed_sum > 0.0) {
     const double scale = add_rn(1.0, -dispersed_sum) / fixed_sum;
     for (int i = 0; i < 3; ++i)
-      if (!dispersed[i]) *c[i] = mul_rn(*c[i], scale);
+      if (!dispersed[i])
+        *c[i] = mul_rn(*c[i], scale);
     return;
   }
   for (int i = 0; i < 3; ++i) {
@@ -165,7 +173,8 @@ EGLIDER_HD void normalize_optical(unsigned dispersed_mask, double* c_abs, double
       *c[i] = *c[i] / dispersed_sum;
     }
   }
-  if (dispersed_sum == 0.0) *c_abs = 1.0;
+  if (dispersed_sum == 0.0)
+    *c_abs = 1.0;
 }
 
 }  // namespace eglider

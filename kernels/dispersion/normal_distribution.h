@@ -26,11 +26,10 @@ EGLIDER_HD double half_gaussian_exp(double y) {
 EGLIDER_HD double normal_tail(double y) {
   constexpr double kRoot32 = 5.656854248;
   if (y <= kRoot32) {
-    constexpr double kC[] = {1.0765576773720192317e-8, 3.9894151208813466764e-1,
-                             8.8831497943883759412e00,  9.3506656132177855979e01,
-                             5.9727027639480026226e02,  2.4945375852903726711e03,
-                             6.8481904505362823326e03,  1.1602651437647350124e04,
-                             9.8427148383839780218e03};
+    constexpr double kC[] = {
+        1.0765576773720192317e-8, 3.9894151208813466764e-1, 8.8831497943883759412e00,
+        9.3506656132177855979e01, 5.9727027639480026226e02, 2.4945375852903726711e03,
+        6.8481904505362823326e03, 1.1602651437647350124e04, 9.8427148383839780218e03};
     constexpr double kD[] = {1.0,
                              2.2266688044328115691e01,
                              2.3538790178262499861e02,
@@ -42,7 +41,8 @@ EGLIDER_HD double normal_tail(double y) {
                              1.9685429676859990727e04};
     return mul_rn(half_gaussian_exp(y), horner(y, kC) / horner(y, kD));
   }
-  if (y >= 37.519) return 0.0;
+  if (y >= 37.519)
+    return 0.0;
   constexpr double kP[] = {2.307344176494017303e-2, 2.1589853405795699e-1,
                            1.274011611602473639e-1, 2.2235277870649807e-2,
                            1.421619193227893466e-3, 2.9112874951168792e-5};
@@ -60,7 +60,8 @@ EGLIDER_HD double normal_tail(double y) {
 
 // Phi(x) = P(Z <= x).
 EGLIDER_HD double normal_cdf(double x) {
-  if (x != x) return x;
+  if (x != x)
+    return x;
   const double y = std::fabs(x);
   if (y <= 0.66291) {
     constexpr double kA[] = {6.5682337918207449113e-2, 2.2352520354606839287e00,
@@ -77,9 +78,12 @@ EGLIDER_HD double normal_cdf(double x) {
 
 // Phi^-1(p); -inf for p <= 0, +inf for p >= 1.
 EGLIDER_HD double normal_quantile(double p) {
-  if (p != p) return p;
-  if (p <= 0.0) return -infinity_rn();
-  if (p >= 1.0) return infinity_rn();
+  if (p != p)
+    return p;
+  if (p <= 0.0)
+    return -infinity_rn();
+  if (p >= 1.0)
+    return infinity_rn();
   const double q = add_rn(p, -0.5);
   if (std::fabs(q) <= 0.425) {
     constexpr double kA[] = {2.5090809287301226727e+3, 3.3430575583588128105e+4,

@@ -35,13 +35,16 @@ EGLIDER_HD double add_rn(double a, double b) {
 }
 
 // a * b + c with two roundings on both sides (never an FMA).
-EGLIDER_HD double madd(double a, double b, double c) { return add_rn(mul_rn(a, b), c); }
+EGLIDER_HD double madd(double a, double b, double c) {
+  return add_rn(mul_rn(a, b), c);
+}
 
 // Horner evaluation, c[0] the highest-degree coefficient.
 template <int N>
 EGLIDER_HD double horner(double x, const double (&c)[N]) {
   double p = c[0];
-  for (int i = 1; i < N; ++i) p = madd(p, x, c[i]);
+  for (int i = 1; i < N; ++i)
+    p = madd(p, x, c[i]);
   return p;
 }
 
@@ -65,8 +68,12 @@ EGLIDER_HD double bits_double(unsigned long long bits) {
 #endif
 }
 
-EGLIDER_HD double infinity_rn() { return bits_double(0x7ff0000000000000ull); }
-EGLIDER_HD double nan_rn() { return bits_double(0x7ff8000000000000ull); }
+EGLIDER_HD double infinity_rn() {
+  return bits_double(0x7ff0000000000000ull);
+}
+EGLIDER_HD double nan_rn() {
+  return bits_double(0x7ff8000000000000ull);
+}
 
 // 2^k for -1022 <= k <= 1023, from its exponent bits (exact).
 EGLIDER_HD double pow2_rn(int k) {
@@ -76,8 +83,10 @@ EGLIDER_HD double pow2_rn(int k) {
 // x * 2^k for |k| <= 1600. Splitting the factor keeps the first product normal, so a subnormal
 // or overflowing result is rounded once, as a single multiplication would.
 EGLIDER_HD double scale_pow2(double x, int k) {
-  if (k > 1000) return mul_rn(mul_rn(x, pow2_rn(k - 600)), pow2_rn(600));
-  if (k < -1000) return mul_rn(mul_rn(x, pow2_rn(k + 600)), pow2_rn(-600));
+  if (k > 1000)
+    return mul_rn(mul_rn(x, pow2_rn(k - 600)), pow2_rn(600));
+  if (k < -1000)
+    return mul_rn(mul_rn(x, pow2_rn(k + 600)), pow2_rn(-600));
   return mul_rn(x, pow2_rn(k));
 }
 
@@ -88,17 +97,22 @@ constexpr double kLn2Lo = 1.90821492927058770002e-10;
 // e^x to about 1 ulp: x = k ln 2 + r with |r| <= ln2 / 2, e^r from its Taylor series (the
 // degree-14 remainder is below 5e-18 there).
 EGLIDER_HD double exp_rn(double x) {
-  if (x != x) return x;
-  if (x < -746.0) return 0.0;
-  if (x > 710.0) return infinity_rn();
+  if (x != x)
+    return x;
+  if (x < -746.0)
+    return 0.0;
+  if (x > 710.0)
+    return infinity_rn();
   constexpr double kLog2e = 1.4426950408889634;
   const double k = std::floor(madd(x, kLog2e, 0.5));
   const double r = add_rn(add_rn(x, -mul_rn(k, kLn2Hi)), -mul_rn(k, kLn2Lo));
-  constexpr double kInverseFactorial[] = {
-      1.0 / 87178291200.0, 1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0,
-      1.0 / 3628800.0,     1.0 / 362880.0,     1.0 / 40320.0,     1.0 / 5040.0,
-      1.0 / 720.0,         1.0 / 120.0,        1.0 / 24.0,        1.0 / 6.0,
-      1.0 / 2.0,           1.0};
+  constexpr double kInverseFactorial[] = {1.0 / 87178291200.0, 1.0 / 6227020800.0,
+                                          1.0 / 479001600.0,   1.0 / 39916800.0,
+                                          1.0 / 3628800.0,     1.0 / 362880.0,
+                                          1.0 / 40320.0,       1.0 / 5040.0,
+                                          1.0 / 720.0,         1.0 / 120.0,
+                                          1.0 / 24.0,          1.0 / 6.0,
+                                          1.0 / 2.0,           1.0};
   const double expm1_r = mul_rn(horner(r, kInverseFactorial), r);
   return scale_pow2(add_rn(1.0, expm1_r), static_cast<int>(k));
 }
@@ -108,8 +122,10 @@ EGLIDER_HD double exp_rn(double x) {
 // 1/3 + z/5 + z^2/7 + ... (|s| < 0.172: twelve terms leave a remainder below 1e-19). Writing it
 // as f minus a small correction keeps the rounding of s out of the leading term.
 EGLIDER_HD double log_rn(double x) {
-  if (!(x > 0.0)) return x == 0.0 ? -infinity_rn() : nan_rn();
-  if (x == infinity_rn()) return x;
+  if (!(x > 0.0))
+    return x == 0.0 ? -infinity_rn() : nan_rn();
+  if (x == infinity_rn())
+    return x;
   int e = 0;
   if (x < pow2_rn(-1022)) {
     x = mul_rn(x, pow2_rn(54));

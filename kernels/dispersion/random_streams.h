@@ -19,11 +19,10 @@ constexpr unsigned long long kPermutationStreamDomain = 0x65676c6c68733031ull;
 // Four 64-bit words for one target of one sample: word c drives component c. Counter
 // {sample, target, block, 0}; block is 0 for every current draw (a distribution that ever needs
 // more than four words per sample takes block 1, 2, ... and leaves the others' words alone).
-EGLIDER_HD Philox::ctr_type draw_words(unsigned long long seed, long long sample_index,
-                                       int target, unsigned long long block) {
-  const Philox::ctr_type counter = {
-      {static_cast<unsigned long long>(sample_index), static_cast<unsigned long long>(target),
-       block, 0ull}};
+EGLIDER_HD Philox::ctr_type draw_words(unsigned long long seed, long long sample_index, int target,
+                                       unsigned long long block) {
+  const Philox::ctr_type counter = {{static_cast<unsigned long long>(sample_index),
+                                     static_cast<unsigned long long>(target), block, 0ull}};
   const Philox::key_type key = {{seed, kDrawStreamDomain}};
   return Philox()(counter, key);
 }
@@ -31,12 +30,10 @@ EGLIDER_HD Philox::ctr_type draw_words(unsigned long long seed, long long sample
 // Bits needed to number n values: the least b with 2^b >= n.
 EGLIDER_HD int bits_for_count(unsigned long long n) {
   int b = 0;
-  while (b < 64 && (1ull << b) < n) ++b;
+  while (b < 64 && (1ull << b) < n)
+    ++b;
   return b;
 }
-
-// LHS needs this many within-stratum bits at least (see stratified_uniform): strata up to 2^40.
-constexpr int kMaxStratumBits = 40;
 
 // A uniform in stratum k of n, ((k + V) / n with V in (0, 1)), built exactly: with m = 52 - b
 // (b = bits_for_count(n)) random bits j from the top of `word`,
@@ -55,12 +52,13 @@ EGLIDER_HD double stratified_uniform(unsigned long long word, unsigned long long
   return numerator / denominator;
 }
 
-EGLIDER_HD double open_uniform(unsigned long long word) { return stratified_uniform(word, 0, 1); }
+EGLIDER_HD double open_uniform(unsigned long long word) {
+  return stratified_uniform(word, 0, 1);
+}
 
 // One keyed round function of the permutation below.
-EGLIDER_HD unsigned long long permutation_round(unsigned long long seed, int target,
-                                                int component, int round,
-                                                unsigned long long half) {
+EGLIDER_HD unsigned long long permutation_round(unsigned long long seed, int target, int component,
+                                                int round, unsigned long long half) {
   const Philox::ctr_type counter = {{half, static_cast<unsigned long long>(round),
                                      static_cast<unsigned long long>(target),
                                      static_cast<unsigned long long>(component)}};
@@ -77,7 +75,8 @@ EGLIDER_HD unsigned long long permutation_round(unsigned long long seed, int tar
 EGLIDER_HD unsigned long long permute_index(unsigned long long seed, int target, int component,
                                             unsigned long long n, unsigned long long x) {
   const int b = bits_for_count(n);
-  if (b == 0) return 0;
+  if (b == 0)
+    return 0;
   do {
     int left_bits = (b + 1) / 2;
     int right_bits = b / 2;
@@ -85,8 +84,8 @@ EGLIDER_HD unsigned long long permute_index(unsigned long long seed, int target,
     unsigned long long right = x & ((1ull << right_bits) - 1ull);
     for (int round = 0; round < 4; ++round) {
       const unsigned long long mixed =
-          left ^ (permutation_round(seed, target, component, round, right) &
-                  ((1ull << left_bits) - 1ull));
+          left ^
+          (permutation_round(seed, target, component, round, right) & ((1ull << left_bits) - 1ull));
       left = right;
       right = mixed;
       const int swapped = left_bits;

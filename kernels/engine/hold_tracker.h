@@ -26,7 +26,8 @@ struct HoldTracker {
     const double excursion = norm(r - hold.center_m);
     min_altitude_m = altitude < min_altitude_m ? altitude : min_altitude_m;
     max_excursion_m = excursion > max_excursion_m ? excursion : max_excursion_m;
-    if (first_exit_s < 0.0 && excursion > hold.radius_m) first_exit_s = t_s;
+    if (first_exit_s < 0.0 && excursion > hold.radius_m)
+      first_exit_s = t_s;
   }
 };
 

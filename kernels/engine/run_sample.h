@@ -54,9 +54,8 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
   normalize_optical(draws.dispersed_mask, &c_abs, &c_spec, &c_diff);
   const double radius_m = p.scalar(T::kRadius, n.radius_m);
   model.srp.acceleration_1au_m_s2 =
-      s.srp_enabled ? s.flux_1au_W_m2 / constants::kSpeedOfLight_m_s * constants::kPi *
-                          radius_m * radius_m * cannonball_factor({c_abs, c_spec, c_diff}) /
-                          mass_kg
+      s.srp_enabled ? s.flux_1au_W_m2 / constants::kSpeedOfLight_m_s * constants::kPi * radius_m *
+                          radius_m * cannonball_factor({c_abs, c_spec, c_diff}) / mass_kg
                     : 0.0;
 
   HeliocentricOrbit& orbit = model.frame.orbit;

@@ -8,13 +8,14 @@
 namespace eglider {
 
 enum class SampleOutcome : int {
-  kHeld = 0,       // inside the hold sphere at every accepted step for the whole duration
-  kLostHold = 1,   // left the hold sphere, then ran to the duration
+  kHeld = 0,      // inside the hold sphere at every accepted step for the whole duration
+  kLostHold = 1,  // left the hold sphere, then ran to the duration
   kImpact = 2,
   kEscape = 3,
   kLeftField = 4,
   kNonFinite = 5,
-  kIntegratorFailure = 6,  // dopri5 step underflow or the step limit: a numerical, not physical, end
+  kIntegratorFailure =
+      6,  // dopri5 step underflow or the step limit: a numerical, not physical, end
 };
 constexpr int kSampleOutcomeCount = 7;
 
@@ -36,13 +37,23 @@ EGLIDER_HD SampleResult classify_sample(const PropagationResult<N>& run, const H
     case Outcome::kCompleted:
       out.outcome = hold.first_exit_s < 0.0 ? SampleOutcome::kHeld : SampleOutcome::kLostHold;
       break;
-    case Outcome::kImpact: out.outcome = SampleOutcome::kImpact; break;
-    case Outcome::kEscape: out.outcome = SampleOutcome::kEscape; break;
-    case Outcome::kLeftField: out.outcome = SampleOutcome::kLeftField; break;
-    case Outcome::kNonFinite: out.outcome = SampleOutcome::kNonFinite; break;
+    case Outcome::kImpact:
+      out.outcome = SampleOutcome::kImpact;
+      break;
+    case Outcome::kEscape:
+      out.outcome = SampleOutcome::kEscape;
+      break;
+    case Outcome::kLeftField:
+      out.outcome = SampleOutcome::kLeftField;
+      break;
+    case Outcome::kNonFinite:
+      out.outcome = SampleOutcome::kNonFinite;
+      break;
     case Outcome::kStepUnderflow:
     case Outcome::kStepLimit:
-    default: out.outcome = SampleOutcome::kIntegratorFailure; break;
+    default:
+      out.outcome = SampleOutcome::kIntegratorFailure;
+      break;
   }
   // A terminal event ends the hold at the latest when it happens.
   const double end_of_hold = run.outcome == Outcome::kCompleted ? duration_s : run.t_final_s;

@@ -12,7 +12,8 @@ __global__ void sample_kernel(EngineSettings settings, Field field,
                               const DispersionPlan* __restrict__ plan, long long first,
                               long long count, SampleResult* results, SampleDraws* draws) {
   const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
-  if (i >= count) return;
+  if (i >= count)
+    return;
   SampleDraws sample_draws;
   results[i] = run_sample(settings, field, *plan, first + i, &sample_draws);
   draws[i] = sample_draws;
@@ -46,11 +47,14 @@ GpuEngine::GpuEngine(const EngineSettings& settings,
 
 GpuEngine::~GpuEngine() = default;
 
-size_t GpuEngine::bytes_per_sample() { return sizeof(SampleResult) + sizeof(SampleDraws); }
+size_t GpuEngine::bytes_per_sample() {
+  return sizeof(SampleResult) + sizeof(SampleDraws);
+}
 
 void GpuEngine::run_batch(long long first, long long count, SampleResult* results,
                           SampleDraws* draws) {
-  if (count <= 0) return;
+  if (count <= 0)
+    return;
   Impl& s = *impl_;
   if (count > s.capacity) {
     s.results = device_alloc<SampleResult>(static_cast<size_t>(count));
@@ -73,8 +77,8 @@ void GpuEngine::run_batch(long long first, long long count, SampleResult* result
   }
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   EGLIDER_CUDA_CHECK(cudaDeviceSynchronize());
-  EGLIDER_CUDA_CHECK(cudaMemcpy(results, s.results.get(), count * sizeof(SampleResult),
-                                cudaMemcpyDeviceToHost));
+  EGLIDER_CUDA_CHECK(
+      cudaMemcpy(results, s.results.get(), count * sizeof(SampleResult), cudaMemcpyDeviceToHost));
   EGLIDER_CUDA_CHECK(
       cudaMemcpy(draws, s.draws.get(), count * sizeof(SampleDraws), cudaMemcpyDeviceToHost));
 }

@@ -15,8 +15,9 @@ namespace eglider {
 
 class GpuEngine {
  public:
-  GpuEngine(const EngineSettings& settings, const std::variant<NoField, UniformField, GridField>& field,
-            TextureMode mode, const DispersionPlan& plan);
+  GpuEngine(const EngineSettings& settings,
+            const std::variant<NoField, UniformField, GridField>& field, TextureMode mode,
+            const DispersionPlan& plan);
   ~GpuEngine();
   GpuEngine(const GpuEngine&) = delete;
   GpuEngine& operator=(const GpuEngine&) = delete;

@@ -94,3 +94,15 @@ eglider_cli_case(field_convert_vti CODE 0
 eglider_cli_case(propagate_synthetic_field CODE 0
                  ARGS propagate ${EGLIDER_CLI_DATA}/pic_like.toml --json
                  STDOUT "\"synthetic\": true,\n +\"note\": \"SYNTHETIC FIELD")
+
+# Monte Carlo runs (CPU backend; the GPU is exercised by the gpu-labelled tests).
+eglider_cli_case(run_default_json CODE 0
+                 ARGS run --backend cpu --samples 200 --out ${EGLIDER_CLI_OUT}/default.h5 --json
+                 STDOUT "\"samples\": 200,\n +\"backend\": \"cpu\".*\"held\": [0-9]+.*\"hold_probability_ci95\""
+                 FILE ${EGLIDER_CLI_OUT}/default.h5)
+eglider_cli_case(run_bad_samples CODE 2 ARGS run --samples 0 --out ${EGLIDER_CLI_OUT}/zero.h5
+                 NO_FILE ${EGLIDER_CLI_OUT}/zero.h5)
+eglider_cli_case(run_bad_campaign CODE 2
+                 ARGS run ${EGLIDER_CLI_DATA}/unknown_key.toml --out ${EGLIDER_CLI_OUT}/bad.h5
+                 STDERR "spacecraft.chrage" NO_FILE ${EGLIDER_CLI_OUT}/bad.h5)
+eglider_cli_case(run_bad_backend CODE 2 ARGS run --backend tpu)

@@ -1,0 +1,227 @@
+// CampaignSettings -> DispersionPlan: every field of every kind, the target and kind names, the
+// latin_hypercube key, and the limits the POD imposes.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "host/campaign/campaign_loader.h"
+#include "host/campaign/dispersion_plan_factory.h"
+#include "host/campaign/dispersion_targets.h"
+#include "host/common/errors.h"
+
+namespace eglider {
+namespace {
+
+// Dispersion tables start on line 18.
+const std::string kBase = R"(
+[campaign]
+samples = 100
+[body]
+mu = 0.0017
+radius = 14
+[spacecraft]
+mass = 2
+radius = 0.065
+c_abs = 0.14
+c_spec = 0.43
+c_diff = 0.43
+[initial]
+position = [-42, 0, 0]
+[propagation]
+duration = 3600
+
+)";
+
+CampaignSettings settings_with(const std::string& dispersions) {
+  return parse_campaign_toml(kBase + dispersions, "plan.toml");
+}
+
+TEST_CASE("every dispersion target has an id, a name and a matching dimension", "[dispersion]") {
+  REQUIRE(dispersion_targets().size() == static_cast<std::size_t>(kDispersionTargetCount));
+  for (std::size_t t = 0; t < dispersion_targets().size(); ++t) {
+    const DispersionTarget& target = dispersion_targets()[t];
+    const std::optional<DispersionTargetId> id = dispersion_target_id(target.name);
+    REQUIRE(id.has_value());
+    CHECK(static_cast<std::size_t>(*id) == t);  // the documented order
+    CHECK(dispersion_target_name(*id) == target.name);
+  }
+  CHECK_FALSE(dispersion_target_id("spacecraft.charge_to_mas").has_value());
+  CHECK(distribution_kind("truncated_normal") == DistributionKind::kTruncatedNormal);
+  CHECK_FALSE(distribution_kind("gaussian").has_value());
+}
+
+TEST_CASE("the plan holds each table's resolved parameters", "[dispersion]") {
+  const CampaignSettings s = settings_with(R"(
+[[dispersion]]
+target = "initial.position"
+distribution = "normal"
+covariance = [[4, 2, 0], [2, 2, 0], [0, 0, 0]]
+[[dispersion]]
+target = "spacecraft.mass"
+distribution = "lognormal"
+sigma = 0.1
+latin_hypercube = true
+[[dispersion]]
+target = "initial.velocity"
+distribution = "list"
+values = [[0, 0, 0], [1e-3, 2e-3, 3e-3]]
+[[dispersion]]
+target = "field.scale"
+distribution = "truncated_normal"
+sigma = 0.2
+low = 0.5
+high = 1.5
+[[dispersion]]
+target = "spacecraft.c_abs"
+distribution = "list"
+values = [0.1, 0.2, 0.3]
+[[dispersion]]
+target = "spacecraft.charge"
+distribution = "uniform"
+low = -1e-7
+high = 1e-7
+)");
+  const DispersionPlan plan = make_dispersion_plan(s, 500, 99);
+  CHECK(plan.seed == 99);
+  CHECK(plan.sample_count == 500);
+  REQUIRE(plan.entry_count == 6);
+
+  const DispersionEntry& position = plan.entries[0];
+  CHECK(position.target == DispersionTargetId::kInitialPosition);
+  CHECK(position.kind == DistributionKind::kNormal);
+  CHECK(position.dimension == 3);
+  CHECK(position.has_covariance);
+  CHECK_FALSE(position.latin_hypercube);
+  CHECK(position.mean[0] == -42.0);                                   // the nominal position
+  const double covariance[3][3] = {{4, 2, 0}, {2, 2, 0}, {0, 0, 0}};  // singular
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      double llt = 0.0;
+      for (int k = 0; k < 3; ++k)
+        llt += position.cholesky[i][k] * position.cholesky[j][k];
+      CHECK(llt == Approx(covariance[i][j]).margin(1e-12));
+      if (j > i)
+        CHECK(position.cholesky[i][j] == 0.0);
+    }
+  }
+
+  const DispersionEntry& mass = plan.entries[1];
+  CHECK(mass.kind == DistributionKind::kLognormal);
+  CHECK(mass.dimension == 1);
+  CHECK(mass.mean[0] == Approx(std::log(2.0)));
+  CHECK(mass.sigma[0] == 0.1);
+  CHECK(mass.latin_hypercube);
+
+  const DispersionEntry& velocity = plan.entries[2];
+  CHECK(velocity.kind == DistributionKind::kList);
+  CHECK(velocity.list_offset == 0);
+  CHECK(velocity.list_count == 2);
+  CHECK(plan.list_values[4] == 2e-3);
+
+  const DispersionEntry& scale = plan.entries[3];
+  CHECK(scale.mean[0] == 1.0);
+  CHECK(scale.sigma[0] == 0.2);
+  CHECK(scale.low[0] == 0.5);
+  CHECK(scale.high[0] == 1.5);
+
+  const DispersionEntry& c_abs = plan.entries[4];
+  CHECK(c_abs.list_offset == 6);  // after the velocity list's 6 numbers
+  CHECK(c_abs.list_count == 3);
+  CHECK(plan.list_values[8] == 0.3);
+
+  const DispersionEntry& charge = plan.entries[5];
+  CHECK(charge.kind == DistributionKind::kUniform);
+  CHECK(charge.low[0] == -1e-7);
+  CHECK(charge.high[0] == 1e-7);
+}
+
+TEST_CASE("latin_hypercube is an optional boolean of every distribution", "[dispersion]") {
+  const CampaignSettings s = settings_with(R"(
+[[dispersion]]
+target = "spacecraft.mass"
+distribution = "normal"
+sigma = 0.1
+[[dispersion]]
+target = "spacecraft.radius"
+distribution = "uniform"
+low = 0.06
+high = 0.07
+latin_hypercube = false
+[[dispersion]]
+target = "initial.velocity"
+distribution = "list"
+values = [[0, 0, 0]]
+latin_hypercube = true
+)");
+  CHECK_FALSE(s.dispersions[0].latin_hypercube);
+  CHECK_FALSE(s.dispersions[1].latin_hypercube);
+  CHECK(s.dispersions[2].latin_hypercube);
+  CHECK_THROWS_WITH(settings_with("[[dispersion]]\ntarget = \"spacecraft.mass\"\n"
+                                  "distribution = \"normal\"\nsigma = 0.1\n"
+                                  "latin_hypercube = \"yes\"\n"),
+                    "plan.toml:22: dispersion[1].latin_hypercube: expected true or false (got "
+                    "\"yes\")");
+}
+
+TEST_CASE("plans beyond the POD limits are refused, naming the table", "[dispersion]") {
+  SECTION("list values") {
+    std::string many = "[";
+    for (int i = 0; i < 200; ++i)
+      many += (i > 0 ? ", " : "") + std::to_string(i);
+    many += "]";
+    const CampaignSettings s = settings_with(
+        "[[dispersion]]\ntarget = \"spacecraft.charge\"\ndistribution = \"list\"\nvalues = " +
+        many + "\n[[dispersion]]\ntarget = \"spacecraft.mass\"\ndistribution = \"list\"\n" +
+        "values = " + many + "\n");
+    CHECK_THROWS_MATCHES(make_dispersion_plan(s, 100, 1), InputError,
+                         Catch::Message("plan.toml:22: dispersion[2]: the list values of all "
+                                        "[[dispersion]] tables exceed the limit of 256 numbers "
+                                        "(a 3-vector counts 3): this table brings them to 400"));
+  }
+  SECTION("table count") {
+    CampaignSettings s = settings_with(
+        "[[dispersion]]\ntarget = \"spacecraft.mass\"\ndistribution = \"normal\"\nsigma = 0.1\n");
+    for (int i = 1; i <= kMaxDispersions; ++i) {
+      DispersionSpec spec = s.dispersions[0];
+      spec.line = 100 + i;
+      s.dispersions.push_back(spec);
+    }
+    CHECK_THROWS_MATCHES(make_dispersion_plan(s, 100, 1), InputError,
+                         Catch::Message("plan.toml:116: dispersion[17]: at most 16 "
+                                        "[[dispersion]] tables per campaign (got 17)"));
+  }
+  SECTION("latin_hypercube sample count") {
+    const CampaignSettings s = settings_with(
+        "[[dispersion]]\ntarget = \"spacecraft.mass\"\ndistribution = \"normal\"\nsigma = 0.1\n"
+        "latin_hypercube = true\n");
+    CHECK_NOTHROW(make_dispersion_plan(s, 1, 1));
+    CHECK_NOTHROW(make_dispersion_plan(s, kMaxLatinHypercubeSamples, 1));
+    CHECK_THROWS_MATCHES(make_dispersion_plan(s, 0, 1), InputError,
+                         Catch::Message("plan.toml:18: dispersion[1]: latin_hypercube needs 1 to "
+                                        "2^40 samples, one stratum each (got 0)"));
+    CHECK_THROWS_AS(make_dispersion_plan(s, kMaxLatinHypercubeSamples + 1, 1), InputError);
+  }
+}
+
+TEST_CASE("truncated normals that cannot be drawn are refused", "[dispersion]") {
+  const auto truncated = [](const std::string& parameters) {
+    return settings_with(
+        "[[dispersion]]\ntarget = \"field.scale\"\n"
+        "distribution = \"truncated_normal\"\n" +
+        parameters);
+  };
+  CHECK_NOTHROW(make_dispersion_plan(truncated("sigma = 0.01\nlow = 1.3\nhigh = 1.4\n"), 10, 1));
+  CHECK_THROWS_MATCHES(
+      make_dispersion_plan(truncated("sigma = 0.01\nlow = 1.4\nhigh = 1.5\n"), 10, 1), InputError,
+      Catch::Message("plan.toml:18: dispersion[1]: [low, high] = [1.4, 1.5] lies more than 37 "
+                     "sigma from the mean 1 (sigma 0.01): N(mean, sigma^2) gives it no "
+                     "representable probability"));
+  CHECK_NOTHROW(make_dispersion_plan(truncated("sigma = 0\nlow = 0.5\nhigh = 1.5\n"), 10, 1));
+  CHECK_THROWS_MATCHES(
+      make_dispersion_plan(truncated("sigma = 0\nlow = 1.5\nhigh = 2.5\n"), 10, 1), InputError,
+      Catch::Message("plan.toml:18: dispersion[1]: sigma = 0 puts every draw at the mean 1, "
+                     "outside [low, high] = [1.5, 2.5]"));
+}
+
+}  // namespace
+}  // namespace eglider

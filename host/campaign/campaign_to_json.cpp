@@ -8,7 +8,9 @@ namespace eglider {
 namespace {
 
 nlohmann::json dispersion_to_json(const DispersionSpec& spec) {
-  nlohmann::json json{{"target", spec.target}, {"distribution", spec.distribution}};
+  nlohmann::json json{{"target", spec.target},
+                      {"distribution", spec.distribution},
+                      {"latin_hypercube", spec.latin_hypercube}};
   const auto put_if_given = [&json](const char* key, const auto& values) {
     if (!values.empty())
       json[key] = values;

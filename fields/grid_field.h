@@ -26,18 +26,10 @@ struct GridField {
     return {nodes, geometry.nodes[0], geometry.nodes[1]};
   }
   EGLIDER_HD FieldSample sample(Vec3 r) const {
-    FieldSample s = trilinear_sample(geometry, fetch(), r);
-    s.e_field_V_m = scale * s.e_field_V_m;
-    s.potential_V *= scale;
-    return s;
+    return scaled_sample(trilinear_sample(geometry, fetch(), r), scale);
   }
   EGLIDER_HD FieldGradientSample sample_with_gradient(Vec3 r) const {
-    FieldGradientSample s = trilinear_with_gradient(geometry, fetch(), r);
-    s.value.e_field_V_m = scale * s.value.e_field_V_m;
-    s.value.potential_V *= scale;
-    for (auto& row : s.grad_e_V_m2.m)
-      for (double& v : row) v *= scale;
-    return s;
+    return scaled_sample(trilinear_with_gradient(geometry, fetch(), r), scale);
   }
   EGLIDER_HD double domain_distance_m(Vec3 r) const {
     return eglider::domain_distance_m(geometry, mirror_into_domain(geometry, r).r_ric_m);

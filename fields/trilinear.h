@@ -41,6 +41,19 @@ struct FieldGradientSample {
   Mat3 grad_e_V_m2;  // G_e[i][j] = d E_i / d x_j, symmetrised (E = -grad phi is curl-free)
 };
 
+// A field scale factor multiplies E, phi and grad E alike.
+EGLIDER_HD FieldSample scaled_sample(FieldSample s, double scale) {
+  s.e_field_V_m = scale * s.e_field_V_m;
+  s.potential_V *= scale;
+  return s;
+}
+EGLIDER_HD FieldGradientSample scaled_sample(FieldGradientSample s, double scale) {
+  s.value = scaled_sample(s.value, scale);
+  for (auto& row : s.grad_e_V_m2.m)
+    for (double& v : row) v *= scale;
+  return s;
+}
+
 namespace detail {
 
 EGLIDER_HD void accumulate(double (&acc)[4], double w, const NodeValue& n) {

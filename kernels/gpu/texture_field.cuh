@@ -30,26 +30,17 @@ struct TextureField {
   double scale;
 
   EGLIDER_HD FieldSample sample(Vec3 r) const {
-    FieldSample s;
-    if (mode == TextureMode::kHardwareLinear) {
-      s = hardware_sample(r);
-    } else {
-      s = trilinear_sample(geometry, TexturePointFetch{texture}, r);
-    }
-    s.e_field_V_m = scale * s.e_field_V_m;
-    s.potential_V *= scale;
-    return s;
+    return scaled_sample(mode == TextureMode::kHardwareLinear
+                             ? hardware_sample(r)
+                             : trilinear_sample(geometry, TexturePointFetch{texture}, r),
+                         scale);
   }
 
   // The gradient always comes from the 8 corner values: the filtered fetch has no derivative.
   EGLIDER_HD FieldGradientSample sample_with_gradient(Vec3 r) const {
     FieldGradientSample s = trilinear_with_gradient(geometry, TexturePointFetch{texture}, r);
     if (mode == TextureMode::kHardwareLinear) s.value = hardware_sample(r);
-    s.value.e_field_V_m = scale * s.value.e_field_V_m;
-    s.value.potential_V *= scale;
-    for (auto& row : s.grad_e_V_m2.m)
-      for (double& v : row) v *= scale;
-    return s;
+    return scaled_sample(s, scale);
   }
 
   EGLIDER_HD double domain_distance_m(Vec3 r) const {

@@ -202,6 +202,7 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
   REQUIRE(json["dispersion"].size() == 2);
   CHECK(json["dispersion"][0] == nlohmann::json{{"target", "initial.position"},
                                                 {"distribution", "normal"},
+                                                {"latin_hypercube", false},
                                                 {"mean", {177.453, 0.0, 0.0}},
                                                 {"sigma", {0.1, 0.1, 0.1}}});
 }

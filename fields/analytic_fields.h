@@ -23,14 +23,14 @@ struct NoField {
 // E constant everywhere; phi = -E . r, zero at the body centre.
 struct UniformField {
   Vec3 e_field_V_m;
-  EGLIDER_HD FieldSample sample(Vec3 r) const {
-    return {e_field_V_m, -dot(e_field_V_m, r), true};
-  }
+  EGLIDER_HD FieldSample sample(Vec3 r) const { return {e_field_V_m, -dot(e_field_V_m, r), true}; }
   EGLIDER_HD double domain_distance_m(Vec3) const { return kUnboundedDomain_m; }
 };
 
 // The field-scale dispersion: every field type offers scaled(field, factor).
-EGLIDER_HD NoField scaled(NoField field, double) { return field; }
+EGLIDER_HD NoField scaled(NoField field, double) {
+  return field;
+}
 EGLIDER_HD UniformField scaled(UniformField field, double factor) {
   return {factor * field.e_field_V_m};
 }

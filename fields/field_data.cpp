@@ -49,8 +49,7 @@ void validate_field_data(const FieldData& field, const std::string& source_name)
     }
   }
   const double origin[3] = {g.grid_origin_m.x, g.grid_origin_m.y, g.grid_origin_m.z};
-  const double center[3] = {g.body_center_grid_m.x, g.body_center_grid_m.y,
-                            g.body_center_grid_m.z};
+  const double center[3] = {g.body_center_grid_m.x, g.body_center_grid_m.y, g.body_center_grid_m.z};
   const bool mirrored[3] = {false, mirrors_y(g.symmetry), mirrors_z(g.symmetry)};
   for (int a = 1; a < 3; ++a) {
     if (mirrored[a] && std::fabs(origin[a] - center[a]) > 1e-9 * spacing[a]) {

@@ -21,7 +21,8 @@ bool has_csv_extension(const std::string& path) {
 }  // namespace
 
 FieldData load_field_file(const std::string& path, const FieldPlacement& placement) {
-  if (!std::ifstream(path).good()) throw InputError("cannot open field file '" + path + "'");
+  if (!std::ifstream(path).good())
+    throw InputError("cannot open field file '" + path + "'");
   FieldData field;
   if (h5::is_hdf5_file(path)) {
     if (is_native_field_file(path)) {
@@ -29,14 +30,16 @@ FieldData load_field_file(const std::string& path, const FieldPlacement& placeme
     } else if (is_openpmd_file(path)) {
       field = import_openpmd_field(path);
     } else {
-      throw InputError(path + ": HDF5 file is neither an eglider field file (root attribute "
-                              "format = \"eglider-field\") nor openPMD (root attribute openPMD)");
+      throw InputError(path +
+                       ": HDF5 file is neither an eglider field file (root attribute "
+                       "format = \"eglider-field\") nor openPMD (root attribute openPMD)");
     }
   } else if (has_csv_extension(path)) {
     field = import_csv_field(path);
   } else {
-    throw InputError(path + ": unrecognised field file (valid: eglider or openPMD HDF5, or CSV "
-                            "with columns x, y, z, Ex, Ey, Ez, phi)");
+    throw InputError(path +
+                     ": unrecognised field file (valid: eglider or openPMD HDF5, or CSV "
+                     "with columns x, y, z, Ex, Ey, Ez, phi)");
   }
   if (!placement.symmetry.empty()) {
     field.geometry.symmetry = parse_symmetry(placement.symmetry, path + ": symmetry");

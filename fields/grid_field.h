@@ -11,8 +11,9 @@ struct GridNodeFetch {
   const double* nodes;
   int nx, ny;
   EGLIDER_HD NodeValue operator()(int i, int j, int k) const {
-    const double* n = nodes + 4 * (static_cast<long long>(i) +
-                                   static_cast<long long>(nx) * (j + static_cast<long long>(ny) * k));
+    const double* n =
+        nodes + 4 * (static_cast<long long>(i) +
+                     static_cast<long long>(nx) * (j + static_cast<long long>(ny) * k));
     return {n[0], n[1], n[2], n[3]};
   }
 };
@@ -22,9 +23,7 @@ struct GridField {
   const double* nodes;  // 4 * nx * ny * nz values, owned elsewhere (FieldData)
   double scale;         // multiplies E and phi (the field-scale dispersion)
 
-  EGLIDER_HD GridNodeFetch fetch() const {
-    return {nodes, geometry.nodes[0], geometry.nodes[1]};
-  }
+  EGLIDER_HD GridNodeFetch fetch() const { return {nodes, geometry.nodes[0], geometry.nodes[1]}; }
   EGLIDER_HD FieldSample sample(Vec3 r) const {
     return scaled_sample(trilinear_sample(geometry, fetch(), r), scale);
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Placement of a regular Cartesian field grid in RIC, and its mirror symmetry.
-// Node (i, j, k) sits at grid coordinates grid_origin + (i, j, k) * spacing; the body centre sits at
-// body_center_grid, so RIC r = grid coordinates - body_center_grid.
+// Node (i, j, k) sits at grid coordinates grid_origin + (i, j, k) * spacing; the body centre sits
+// at body_center_grid, so RIC r = grid coordinates - body_center_grid.
 #include <cmath>
 
 #include "kernels/physics/hd.h"
@@ -66,7 +66,8 @@ EGLIDER_HD double domain_distance_m(const GridGeometry& g, Vec3 r_ric_m) {
   for (int a = 0; a < 3; ++a) {
     const double extent = h[a] * (g.nodes[a] - 1);
     distance = std::fmin(distance, extent - c[a]);
-    if (!mirrored[a]) distance = std::fmin(distance, c[a]);
+    if (!mirrored[a])
+      distance = std::fmin(distance, c[a]);
   }
   return distance;
 }

@@ -13,8 +13,8 @@ struct NodeValue {
 };
 
 struct GridCell {
-  int i, j, k;       // lower corner node
-  double fx, fy, fz; // fractions in [0, 1]
+  int i, j, k;        // lower corner node
+  double fx, fy, fz;  // fractions in [0, 1]
   bool inside;
 };
 
@@ -50,7 +50,8 @@ EGLIDER_HD FieldSample scaled_sample(FieldSample s, double scale) {
 EGLIDER_HD FieldGradientSample scaled_sample(FieldGradientSample s, double scale) {
   s.value = scaled_sample(s.value, scale);
   for (auto& row : s.grad_e_V_m2.m)
-    for (double& v : row) v *= scale;
+    for (double& v : row)
+      v *= scale;
   return s;
 }
 
@@ -72,7 +73,8 @@ EGLIDER_HD FieldGradientSample trilinear_with_gradient(const GridGeometry& g, co
   const MirroredPoint m = mirror_into_domain(g, r);
   const GridCell cell = locate_cell(g, m.r_ric_m);
   FieldGradientSample out{};
-  if (!cell.inside) return out;  // zero field, inside_domain = false
+  if (!cell.inside)
+    return out;  // zero field, inside_domain = false
   double value[4] = {0, 0, 0, 0}, d_dx[4] = {0, 0, 0, 0}, d_dy[4] = {0, 0, 0, 0},
          d_dz[4] = {0, 0, 0, 0};
   for (int c = 0; c < 8; ++c) {
@@ -90,13 +92,14 @@ EGLIDER_HD FieldGradientSample trilinear_with_gradient(const GridGeometry& g, co
   // On a mirror plane the mirrored interpolant has a kink: take the mean of both one-sided
   // derivatives, which is 0 for components even about the plane (E_x, phi and the other
   // transverse component) and the stored slope for the odd one.
-  if (mirrors_y(g.symmetry) && r.y == 0.0) d_dy[0] = d_dy[2] = d_dy[3] = 0.0;
-  if (mirrors_z(g.symmetry) && r.z == 0.0) d_dz[0] = d_dz[1] = d_dz[3] = 0.0;
+  if (mirrors_y(g.symmetry) && r.y == 0.0)
+    d_dy[0] = d_dy[2] = d_dy[3] = 0.0;
+  if (mirrors_z(g.symmetry) && r.z == 0.0)
+    d_dz[0] = d_dz[1] = d_dz[3] = 0.0;
   const double s[3] = {1.0, m.sign_y, m.sign_z};
   out.value = {{value[0], s[1] * value[1], s[2] * value[2]}, value[3], true};
-  const double raw[3][3] = {{d_dx[0], d_dy[0], d_dz[0]},
-                            {d_dx[1], d_dy[1], d_dz[1]},
-                            {d_dx[2], d_dy[2], d_dz[2]}};
+  const double raw[3][3] = {
+      {d_dx[0], d_dy[0], d_dz[0]}, {d_dx[1], d_dy[1], d_dz[1]}, {d_dx[2], d_dy[2], d_dz[2]}};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       out.grad_e_V_m2.m[i][j] = s[i] * s[j] * 0.5 * (raw[i][j] + raw[j][i]);
@@ -107,7 +110,8 @@ template <class Fetch>
 EGLIDER_HD FieldSample trilinear_sample(const GridGeometry& g, const Fetch& fetch, Vec3 r) {
   const MirroredPoint m = mirror_into_domain(g, r);
   const GridCell cell = locate_cell(g, m.r_ric_m);
-  if (!cell.inside) return {{0.0, 0.0, 0.0}, 0.0, false};
+  if (!cell.inside)
+    return {{0.0, 0.0, 0.0}, 0.0, false};
   double value[4] = {0, 0, 0, 0};
   for (int c = 0; c < 8; ++c) {
     const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;

@@ -14,22 +14,22 @@ namespace eglider {
 enum class IntegratorKind : int { kRk4 = 0, kDopri5 = 1 };
 
 enum class Outcome : int {
-  kCompleted = 0,       // reached the duration
-  kImpact = 1,          // terminal impact event
-  kEscape = 2,          // terminal escape event
-  kNonFinite = 3,       // the state stopped being finite
-  kStepUnderflow = 4,   // dopri5 needed a step below min_step to meet the tolerance
-  kStepLimit = 5,       // max_steps reached before the duration
-  kLeftField = 6,       // left the field's domain with outside = "error"
+  kCompleted = 0,      // reached the duration
+  kImpact = 1,         // terminal impact event
+  kEscape = 2,         // terminal escape event
+  kNonFinite = 3,      // the state stopped being finite
+  kStepUnderflow = 4,  // dopri5 needed a step below min_step to meet the tolerance
+  kStepLimit = 5,      // max_steps reached before the duration
+  kLeftField = 6,      // left the field's domain with outside = "error"
 };
 
 struct PropagationSettings {
   IntegratorKind integrator;
-  double step_s;       // RK4 step; dopri5 initial step
+  double step_s;  // RK4 step; dopri5 initial step
   double duration_s;
   double rtol;
   double atol;
-  double min_step_s;   // dopri5 bounds
+  double min_step_s;  // dopri5 bounds
   double max_step_s;
   long long max_steps;
   EventSettings events;
@@ -58,11 +58,15 @@ namespace detail {
 
 EGLIDER_HD Outcome outcome_of(EventKind kind) {
   switch (kind) {
-    case EventKind::kImpact: return Outcome::kImpact;
-    case EventKind::kEscape: return Outcome::kEscape;
-    case EventKind::kLeftField: return Outcome::kLeftField;
+    case EventKind::kImpact:
+      return Outcome::kImpact;
+    case EventKind::kEscape:
+      return Outcome::kEscape;
+    case EventKind::kLeftField:
+      return Outcome::kLeftField;
     case EventKind::kNonFinite:
-    default: return Outcome::kNonFinite;
+    default:
+      return Outcome::kNonFinite;
   }
 }
 
@@ -76,11 +80,13 @@ EGLIDER_HD bool resolve_events(const Rhs& f, const EventSettings& ev, double t0,
   const bool impact = impact_function_m(ev, r1) <= 0.0;
   const bool escape = escape_function_m(ev, r1) <= 0.0;
   const bool left = ev.field_boundary_terminal && f.field_domain_distance_m(r1) <= 0.0;
-  if (!impact && !escape && !left) return false;
+  if (!impact && !escape && !left)
+    return false;
   double theta = 2.0;
   EventKind kind = EventKind::kImpact;
   const auto consider = [&](bool crossed, EventKind candidate, const auto& g) {
-    if (!crossed) return;
+    if (!crossed)
+      return;
     const double at = locate_event_theta(g, interp, h, ev.time_tolerance_s);
     if (at < theta) {
       theta = at;
@@ -143,7 +149,8 @@ EGLIDER_HD PropagationResult<N> propagate_rk4(const Rhs& f, const PropagationSet
                                               const StateVector<N>& y0, Observer& observer) {
   PropagationResult<N> result{Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
   observer(0.0, y0);
-  if (detail::starts_in_event(f, ps.events, y0, result)) return result;
+  if (detail::starts_in_event(f, ps.events, y0, result))
+    return result;
   StateVector<N> y = y0;
   StateVector<N> k1 = f(0.0, y);
   result.rhs_evaluations = 1;
@@ -165,7 +172,9 @@ EGLIDER_HD PropagationResult<N> propagate_rk4(const Rhs& f, const PropagationSet
     const StateVector<N> k1_next = f(t1, y1);
     result.rhs_evaluations += 4;
     ++result.accepted_steps;
-    const auto interp = [&](double theta) { return hermite_interpolate(y, k1, y1, k1_next, h, theta); };
+    const auto interp = [&](double theta) {
+      return hermite_interpolate(y, k1, y1, k1_next, h, theta);
+    };
     if (detail::resolve_events(f, ps.events, t, h, y1, interp, result)) {
       observer(result.t_final_s, result.final_state);
       return result;
@@ -185,7 +194,8 @@ EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const Propagation
                                                  const StateVector<N>& y0, Observer& observer) {
   PropagationResult<N> result{Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
   observer(0.0, y0);
-  if (detail::starts_in_event(f, ps.events, y0, result)) return result;
+  if (detail::starts_in_event(f, ps.events, y0, result))
+    return result;
   StateVector<N> y = y0;
   StateVector<N> k1 = f(0.0, y);
   result.rhs_evaluations = 1;
@@ -207,8 +217,8 @@ EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const Propagation
     const bool accept = trial.error_norm <= 1.0 && all_finite(trial.y1);
     if (!accept) {
       ++result.rejected_steps;
-      const double factor = std::isfinite(trial.error_norm)
-                                ? dopri5_step_factor(trial.error_norm, true) : 0.2;
+      const double factor =
+          std::isfinite(trial.error_norm) ? dopri5_step_factor(trial.error_norm, true) : 0.2;
       h = h_try * factor;
       after_rejection = true;
       if (h < ps.min_step_s) {
@@ -224,7 +234,9 @@ EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const Propagation
       continue;
     }
     ++result.accepted_steps;
-    const auto interp = [&](double theta) { return dopri5_interpolate(y, k1, trial, h_try, theta); };
+    const auto interp = [&](double theta) {
+      return dopri5_interpolate(y, k1, trial, h_try, theta);
+    };
     if (detail::resolve_events(f, ps.events, t, h_try, trial.y1, interp, result)) {
       observer(result.t_final_s, result.final_state);
       return result;

@@ -28,7 +28,8 @@ long long axis_length(hid_t file, int axis) {
   const std::string name = kAxisScales[axis];
   h5::Handle scale = h5::open_dataset(file, name);
   const auto dims = h5::dataset_dims(scale);
-  if (dims.size() != 1) throw InputError("dataset '" + name + "' must be one-dimensional");
+  if (dims.size() != 1)
+    throw InputError("dataset '" + name + "' must be one-dimensional");
   return static_cast<long long>(dims[0]);
 }
 
@@ -41,8 +42,8 @@ std::pair<double, double> read_axis(hid_t file, int axis) {
   for (size_t i = 1; i < values.size(); ++i) {
     const double step = values[i] - values[i - 1];
     if (!(std::fabs(step - spacing) <= 1e-9 * std::fabs(spacing))) {
-      throw InputError(fmt::format("non-uniform spacing in '{}' at index {}: {} m vs {} m", name,
-                                   i, step, spacing));
+      throw InputError(fmt::format("non-uniform spacing in '{}' at index {}: {} m vs {} m", name, i,
+                                   step, spacing));
     }
   }
   return {values.front(), spacing};
@@ -51,16 +52,17 @@ std::pair<double, double> read_axis(hid_t file, int axis) {
 void check_units(hid_t dataset, const std::string& name, const std::string& expected) {
   const std::string units = h5::read_string_attribute(dataset, "units");
   if (units != expected) {
-    throw InputError(fmt::format("dataset '{}' has units '{}' (expected '{}')", name, units,
-                                 expected));
+    throw InputError(
+        fmt::format("dataset '{}' has units '{}' (expected '{}')", name, units, expected));
   }
 }
 
 FieldData read_native(const std::string& path) {
   h5::Handle file = h5::open_file_read(path);
-  const std::string format = h5::has_attribute(file, "format")
-                                 ? h5::read_string_attribute(file, "format") : "";
-  if (format != kNativeFieldFormat) throw InputError("not an eglider field file");
+  const std::string format =
+      h5::has_attribute(file, "format") ? h5::read_string_attribute(file, "format") : "";
+  if (format != kNativeFieldFormat)
+    throw InputError("not an eglider field file");
   const double version = h5::read_double_attribute(file, "format_version");
   if (version != kNativeFieldFormatVersion) {
     throw InputError(fmt::format("format_version {} is not supported (this build reads {})",
@@ -69,15 +71,19 @@ FieldData read_native(const std::string& path) {
   FieldData field;
   GridGeometry& g = field.geometry;
   long long counts[3];
-  for (int a = 0; a < 3; ++a) counts[a] = axis_length(file, a);
+  for (int a = 0; a < 3; ++a)
+    counts[a] = axis_length(file, a);
   check_claimed_node_count(counts[0], counts[1], counts[2], "axis scales");  // before allocating
   double origin[3], spacing[3];
-  for (int a = 0; a < 3; ++a) std::tie(origin[a], spacing[a]) = read_axis(file, a);
-  for (int a = 0; a < 3; ++a) g.nodes[a] = static_cast<int>(counts[a]);
+  for (int a = 0; a < 3; ++a)
+    std::tie(origin[a], spacing[a]) = read_axis(file, a);
+  for (int a = 0; a < 3; ++a)
+    g.nodes[a] = static_cast<int>(counts[a]);
   g.grid_origin_m = {origin[0], origin[1], origin[2]};
   g.spacing_m = {spacing[0], spacing[1], spacing[2]};
   const auto center = h5::read_double_vector_attribute(file, "body_center_grid_m");
-  if (center.size() != 3) throw InputError("attribute 'body_center_grid_m' needs 3 values");
+  if (center.size() != 3)
+    throw InputError("attribute 'body_center_grid_m' needs 3 values");
   g.body_center_grid_m = {center[0], center[1], center[2]};
   g.symmetry = parse_symmetry(h5::read_string_attribute(file, "symmetry"), "attribute 'symmetry'");
 
@@ -93,7 +99,8 @@ FieldData read_native(const std::string& path) {
     }
     check_units(dataset, kComponents[c], c < 3 ? "V m-1" : "V");
     const std::vector<double> values = h5::read_double_dataset(dataset);
-    for (size_t n = 0; n < values.size(); ++n) field.nodes[4 * n + c] = values[n];
+    for (size_t n = 0; n < values.size(); ++n)
+      field.nodes[4 * n + c] = values[n];
   }
   FieldMetadata& m = field.metadata;
   m.source = h5::read_string_attribute(file, "source");
@@ -136,11 +143,11 @@ void write_native(const FieldData& field, const std::string& path) {
   h5::Handle scales[3];
   for (int a = 0; a < 3; ++a) {
     std::vector<double> values(static_cast<size_t>(g.nodes[a]));
-    for (int i = 0; i < g.nodes[a]; ++i) values[i] = origin[a] + i * spacing[a];
+    for (int i = 0; i < g.nodes[a]; ++i)
+      values[i] = origin[a] + i * spacing[a];
     scales[a] = h5::write_double_dataset(file, kAxisScales[a], {values.size()}, values.data());
     h5::write_string_attribute(scales[a], "units", "m");
-    h5::write_string_attribute(scales[a], "long_name",
-                               std::string("grid coordinate ") + "xyz"[a]);
+    h5::write_string_attribute(scales[a], "long_name", std::string("grid coordinate ") + "xyz"[a]);
   }
   const std::vector<hsize_t> dims = {static_cast<hsize_t>(g.nodes[2]),
                                      static_cast<hsize_t>(g.nodes[1]),
@@ -149,7 +156,8 @@ void write_native(const FieldData& field, const std::string& path) {
                                "electric field, z component", "electrostatic potential"};
   std::vector<double> component(static_cast<size_t>(field.node_count()));
   for (int c = 0; c < 4; ++c) {
-    for (size_t n = 0; n < component.size(); ++n) component[n] = field.nodes[4 * n + c];
+    for (size_t n = 0; n < component.size(); ++n)
+      component[n] = field.nodes[4 * n + c];
     h5::Handle dataset = h5::write_double_dataset(file, kComponents[c], dims, component.data());
     h5::write_string_attribute(dataset, "units", c < 3 ? "V m-1" : "V");
     h5::write_string_attribute(dataset, "long_name", long_names[c]);
@@ -162,10 +170,14 @@ void write_native(const FieldData& field, const std::string& path) {
 
 const char* symmetry_name(FieldSymmetry symmetry) {
   switch (symmetry) {
-    case FieldSymmetry::kNone: return "none";
-    case FieldSymmetry::kMirrorY: return "mirror-y";
-    case FieldSymmetry::kMirrorZ: return "mirror-z";
-    case FieldSymmetry::kQuarterYZ: return "quarter-yz";
+    case FieldSymmetry::kNone:
+      return "none";
+    case FieldSymmetry::kMirrorY:
+      return "mirror-y";
+    case FieldSymmetry::kMirrorZ:
+      return "mirror-z";
+    case FieldSymmetry::kQuarterYZ:
+      return "quarter-yz";
   }
   return "none";
 }
@@ -173,14 +185,16 @@ const char* symmetry_name(FieldSymmetry symmetry) {
 FieldSymmetry parse_symmetry(const std::string& name, const std::string& where) {
   for (FieldSymmetry s : {FieldSymmetry::kNone, FieldSymmetry::kMirrorY, FieldSymmetry::kMirrorZ,
                           FieldSymmetry::kQuarterYZ}) {
-    if (name == symmetry_name(s)) return s;
+    if (name == symmetry_name(s))
+      return s;
   }
   throw InputError(where + ": unknown symmetry '" + name +
                    "' (valid: none, mirror-y, mirror-z, quarter-yz)");
 }
 
 bool is_native_field_file(const std::string& path) {
-  if (!h5::is_hdf5_file(path)) return false;
+  if (!h5::is_hdf5_file(path))
+    return false;
   h5::Handle file = h5::open_file_read(path);
   return h5::has_attribute(file, "format") &&
          h5::read_string_attribute(file, "format") == kNativeFieldFormat;

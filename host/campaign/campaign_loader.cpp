@@ -259,18 +259,24 @@ std::string resolve_relative_to(const std::string& campaign_path, const std::str
 nlohmann::json toml_to_json(const toml::node& node) {
   if (const toml::table* table = node.as_table()) {
     nlohmann::json json = nlohmann::json::object();
-    for (const auto& [key, value] : *table) json[std::string(key.str())] = toml_to_json(value);
+    for (const auto& [key, value] : *table)
+      json[std::string(key.str())] = toml_to_json(value);
     return json;
   }
   if (const toml::array* array = node.as_array()) {
     nlohmann::json json = nlohmann::json::array();
-    for (const toml::node& element : *array) json.push_back(toml_to_json(element));
+    for (const toml::node& element : *array)
+      json.push_back(toml_to_json(element));
     return json;
   }
-  if (const auto* v = node.as_integer()) return v->get();
-  if (const auto* v = node.as_floating_point()) return v->get();
-  if (const auto* v = node.as_boolean()) return v->get();
-  if (const auto* v = node.as_string()) return v->get();
+  if (const auto* v = node.as_integer())
+    return v->get();
+  if (const auto* v = node.as_floating_point())
+    return v->get();
+  if (const auto* v = node.as_boolean())
+    return v->get();
+  if (const auto* v = node.as_string())
+    return v->get();
   return nullptr;  // dates and times: no model parameter takes one, the model rejects it
 }
 
@@ -290,26 +296,32 @@ void parse_field_placement(const TomlTableReader& r, FieldSection& f) {
 void parse_synthetic_grid(const TomlTableReader& r, FieldSection& f) {
   const bool synthetic = f.source == FieldSourceChoice::kSynthetic;
   for (std::string_view key : {"parameters", "grid", "grid_extent", "grid_spacing"}) {
-    if (r.has(key) && !synthetic) r.fail(key, "only valid with field.source = \"synthetic\"");
+    if (r.has(key) && !synthetic)
+      r.fail(key, "only valid with field.source = \"synthetic\"");
   }
   f.parameters = nlohmann::json::object();
-  if (const toml::table* parameters = r.table("parameters")) f.parameters = toml_to_json(*parameters);
+  if (const toml::table* parameters = r.table("parameters"))
+    f.parameters = toml_to_json(*parameters);
   f.grid = read_choice(r, "grid", kSyntheticGridChoices, SyntheticGridChoice::kStudy);
   const bool full = f.grid == SyntheticGridChoice::kFull;
   for (std::string_view key : {"grid_extent", "grid_spacing"}) {
-    if (full && !r.has(key)) r.fail_missing(key);
-    if (!full && r.has(key)) r.fail(key, "only valid with field.grid = \"full\"");
+    if (full && !r.has(key))
+      r.fail_missing(key);
+    if (!full && r.has(key))
+      r.fail(key, "only valid with field.grid = \"full\"");
   }
   f.grid_extent_m = {0, 0, 0, 0, 0, 0};
   f.grid_spacing_m = 0.0;
-  if (!full) return;
+  if (!full)
+    return;
   const toml::node* extent = r.node("grid_extent");
   const toml::array* values = extent->as_array();
   if (!values || values->size() != 6)
     r.fail("grid_extent", "expected an array of 6 numbers [x0, x1, y0, y1, z0, z1] in m");
   for (std::size_t i = 0; i < 6; ++i) {
     const std::optional<double> v = (*values)[i].value<double>();
-    if (!v || !std::isfinite(*v)) r.fail("grid_extent", "expected 6 finite numbers, in m");
+    if (!v || !std::isfinite(*v))
+      r.fail("grid_extent", "expected 6 finite numbers, in m");
     f.grid_extent_m[i] = *v;
   }
   for (int a = 0; a < 3; ++a) {

@@ -49,8 +49,10 @@ nlohmann::json field_to_json(const FieldSection& f) {
       break;
     case FieldSourceChoice::kFile:
       json["file"] = f.file;
-      if (!f.symmetry.empty()) json["symmetry"] = f.symmetry;
-      if (f.body_center_grid_m) json["body_center_grid"] = *f.body_center_grid_m;
+      if (!f.symmetry.empty())
+        json["symmetry"] = f.symmetry;
+      if (f.body_center_grid_m)
+        json["body_center_grid"] = *f.body_center_grid_m;
       break;
     case FieldSourceChoice::kSynthetic:
       json["model"] = f.model;

@@ -35,9 +35,15 @@ DynamicsModel make_dynamics_model(const CampaignSettings& s) {
   model.srp.acceleration_1au_m_s2 =
       pressure_1au_N_m2 * area_m2 * cannonball_factor(optical) / s.spacecraft.mass_kg;
   switch (s.sun.shadow) {
-    case ShadowChoice::kNone: model.srp.shadow = ShadowModelKind::kNone; break;
-    case ShadowChoice::kCylindrical: model.srp.shadow = ShadowModelKind::kCylindrical; break;
-    case ShadowChoice::kConical: model.srp.shadow = ShadowModelKind::kConical; break;
+    case ShadowChoice::kNone:
+      model.srp.shadow = ShadowModelKind::kNone;
+      break;
+    case ShadowChoice::kCylindrical:
+      model.srp.shadow = ShadowModelKind::kCylindrical;
+      break;
+    case ShadowChoice::kConical:
+      model.srp.shadow = ShadowModelKind::kConical;
+      break;
   }
   model.srp.body_radius_m = s.body.radius_m;
   model.charge_to_mass_C_kg = s.spacecraft.charge_to_mass_C_kg;
@@ -47,8 +53,8 @@ DynamicsModel make_dynamics_model(const CampaignSettings& s) {
 PropagationSettings make_propagation_settings(const CampaignSettings& s) {
   const PropagationSection& p = s.propagation;
   PropagationSettings ps{};
-  ps.integrator = p.integrator == IntegratorChoice::kRk4 ? IntegratorKind::kRk4
-                                                         : IntegratorKind::kDopri5;
+  ps.integrator =
+      p.integrator == IntegratorChoice::kRk4 ? IntegratorKind::kRk4 : IntegratorKind::kDopri5;
   ps.step_s = p.step_s;
   ps.duration_s = p.duration_s;
   ps.rtol = p.rtol;
@@ -56,8 +62,8 @@ PropagationSettings make_propagation_settings(const CampaignSettings& s) {
   ps.min_step_s = p.min_step_s;
   ps.max_step_s = p.max_step_s;
   ps.max_steps = p.max_steps;
-  const bool gridded = s.field.source == FieldSourceChoice::kFile ||
-                       s.field.source == FieldSourceChoice::kSynthetic;
+  const bool gridded =
+      s.field.source == FieldSourceChoice::kFile || s.field.source == FieldSourceChoice::kSynthetic;
   ps.events = {s.body.radius_m, p.escape_distance_m, p.event_tolerance_s,
                gridded && s.field.outside == OutsidePolicyChoice::kError};
   return ps;
@@ -66,7 +72,8 @@ PropagationSettings make_propagation_settings(const CampaignSettings& s) {
 CampaignField make_campaign_field(const CampaignSettings& s) {
   const FieldSection& f = s.field;
   switch (f.source) {
-    case FieldSourceChoice::kNone: return {NoField{}, nullptr};
+    case FieldSourceChoice::kNone:
+      return {NoField{}, nullptr};
     case FieldSourceChoice::kUniform:
       return {UniformField{f.scale * Vec3{f.uniform_V_m[0], f.uniform_V_m[1], f.uniform_V_m[2]}},
               nullptr};

@@ -13,11 +13,13 @@ namespace eglider::h5 {
 namespace {
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw InputError(what);
+  if (!ok)
+    throw InputError(what);
 }
 
 void check_write(herr_t status, const std::string& what) {
-  if (status < 0) throw std::runtime_error("HDF5: failed to " + what);
+  if (status < 0)
+    throw std::runtime_error("HDF5: failed to " + what);
 }
 
 Handle attribute(hid_t object, const std::string& name) {
@@ -28,7 +30,9 @@ Handle attribute(hid_t object, const std::string& name) {
   return a;
 }
 
-hssize_t element_count(hid_t space) { return H5Sget_simple_extent_npoints(space); }
+hssize_t element_count(hid_t space) {
+  return H5Sget_simple_extent_npoints(space);
+}
 
 std::vector<std::string> read_strings(hid_t attr, const std::string& what) {
   Handle type(H5Aget_type(attr), H5Tclose);
@@ -43,7 +47,8 @@ std::vector<std::string> read_strings(hid_t attr, const std::string& what) {
     H5Tset_size(mem, H5T_VARIABLE);
     H5Tset_cset(mem, H5Tget_cset(type));
     require(H5Aread(attr, mem, raw.data()) >= 0, what + ": cannot read");
-    for (char* s : raw) out.emplace_back(s ? s : "");
+    for (char* s : raw)
+      out.emplace_back(s ? s : "");
     H5Dvlen_reclaim(mem, space, H5P_DEFAULT, raw.data());
   } else {
     const size_t size = H5Tget_size(type);
@@ -77,11 +82,14 @@ Handle& Handle::operator=(Handle&& other) noexcept {
 }
 
 void Handle::reset() {
-  if (id_ >= 0 && close_) close_(id_);
+  if (id_ >= 0 && close_)
+    close_(id_);
   id_ = -1;
 }
 
-void silence_library_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silence_library_errors() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 bool is_hdf5_file(const std::string& path) {
   silence_library_errors();
@@ -100,7 +108,8 @@ Handle open_file_read(const std::string& path) {
 Handle create_file(const std::string& path) {
   silence_library_errors();
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (!file.valid()) throw InputError("cannot create HDF5 file '" + path + "'");
+  if (!file.valid())
+    throw InputError("cannot create HDF5 file '" + path + "'");
   return file;
 }
 
@@ -111,7 +120,8 @@ bool link_exists(hid_t location, const std::string& path) {
     const std::string prefix = path.substr(0, slash == std::string::npos ? path.size() : slash);
     if (!prefix.empty() && prefix != "/" && H5Lexists(location, prefix.c_str(), H5P_DEFAULT) <= 0)
       return false;
-    if (slash == std::string::npos) break;
+    if (slash == std::string::npos)
+      break;
     start = slash + 1;
   }
   return true;
@@ -126,7 +136,8 @@ Handle open_group(hid_t location, const std::string& path) {
 
 Handle create_group(hid_t location, const std::string& name) {
   Handle g(H5Gcreate2(location, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-  if (!g.valid()) throw std::runtime_error("HDF5: failed to create group '" + name + "'");
+  if (!g.valid())
+    throw std::runtime_error("HDF5: failed to create group '" + name + "'");
   return g;
 }
 
@@ -138,7 +149,8 @@ Handle open_dataset(hid_t location, const std::string& path) {
 }
 
 bool is_group(hid_t location, const std::string& path) {
-  if (!link_exists(location, path)) return false;
+  if (!link_exists(location, path))
+    return false;
   Handle object(H5Oopen(location, path.c_str(), H5P_DEFAULT), H5Oclose);
   return object.valid() && H5Iget_type(object) == H5I_GROUP;
 }
@@ -163,7 +175,8 @@ std::vector<std::string> child_names(hid_t group) {
 
 std::string object_name(hid_t object) {
   const ssize_t size = H5Iget_name(object, nullptr, 0);
-  if (size <= 0) return "?";
+  if (size <= 0)
+    return "?";
   std::string name(static_cast<size_t>(size) + 1, '\0');
   H5Iget_name(object, name.data(), name.size());
   name.resize(static_cast<size_t>(size));
@@ -177,8 +190,8 @@ bool has_attribute(hid_t object, const std::string& name) {
 std::string read_string_attribute(hid_t object, const std::string& name) {
   Handle a = attribute(object, name);
   const auto strings = read_strings(a, "attribute '" + name + "' of '" + object_name(object) + "'");
-  require(strings.size() == 1, "attribute '" + name + "' of '" + object_name(object) +
-                                   "': expected one string");
+  require(strings.size() == 1,
+          "attribute '" + name + "' of '" + object_name(object) + "': expected one string");
   return strings[0];
 }
 
@@ -203,8 +216,8 @@ std::vector<double> read_double_vector_attribute(hid_t object, const std::string
 
 double read_double_attribute(hid_t object, const std::string& name) {
   const auto values = read_double_vector_attribute(object, name);
-  require(values.size() == 1, "attribute '" + name + "' of '" + object_name(object) +
-                                  "': expected one number");
+  require(values.size() == 1,
+          "attribute '" + name + "' of '" + object_name(object) + "': expected one number");
   return values[0];
 }
 
@@ -272,7 +285,8 @@ Handle write_double_dataset(hid_t location, const std::string& name,
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
   Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   hsize_t total = 1;
-  for (hsize_t d : dims) total *= d;
+  for (hsize_t d : dims)
+    total *= d;
   if (total >= 4096) {
     // Chunks of about 1 MiB along the slowest axis: compressible, and far below HDF5's 4 GiB cap.
     std::vector<hsize_t> chunk = dims;
@@ -281,9 +295,9 @@ Handle write_double_dataset(hid_t location, const std::string& name,
     H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data());
     H5Pset_deflate(plist, 4);
   }
-  Handle d(H5Dcreate2(location, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, plist,
-                      H5P_DEFAULT),
-           H5Dclose);
+  Handle d(
+      H5Dcreate2(location, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT),
+      H5Dclose);
   check_write(d.valid() ? H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : -1,
               "write dataset '" + name + "'");
   return d;

@@ -12,7 +12,8 @@ nlohmann::ordered_json describe_field(const FieldSection& field, const FieldData
     const bool uniform = field.source == FieldSourceChoice::kUniform;
     json["source"] = uniform ? "uniform" : "none";
     json["synthetic"] = uniform;  // an analytic what-if field is not measured data either
-    if (uniform) json["uniform_V_m"] = field.uniform_V_m;
+    if (uniform)
+      json["uniform_V_m"] = field.uniform_V_m;
     json["scale"] = field.scale;
     return json;
   }

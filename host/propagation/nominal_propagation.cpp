@@ -13,7 +13,8 @@ class DecimatingRecorder {
       : every_(every), points_(points) {}
 
   void operator()(double t_s, const TranslationalState& state) {
-    if (every_ > 0 && calls_ % every_ == 0) points_->push_back({t_s, state});
+    if (every_ > 0 && calls_ % every_ == 0)
+      points_->push_back({t_s, state});
     ++calls_;
   }
 
@@ -40,8 +41,8 @@ NominalTrajectory propagate_nominal(const CampaignSettings& settings, long long 
         return propagate(rhs, propagation, initial, recorder);
       },
       field.sampler);
-  if (record_every > 0 && (trajectory.points.empty() ||
-                           trajectory.points.back().t_s != trajectory.result.t_final_s)) {
+  if (record_every > 0 &&
+      (trajectory.points.empty() || trajectory.points.back().t_s != trajectory.result.t_final_s)) {
     trajectory.points.push_back({trajectory.result.t_final_s, trajectory.result.final_state});
   }
   return trajectory;

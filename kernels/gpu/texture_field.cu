@@ -23,8 +23,8 @@ DeviceTexture::DeviceTexture(const GridField& field, TextureMode mode) {
   const cudaExtent extent = make_cudaExtent(g.nodes[0], g.nodes[1], g.nodes[2]);
   EGLIDER_CUDA_CHECK(cudaMalloc3DArray(&array_, &format, extent));
   cudaMemcpy3DParms copy{};
-  copy.srcPtr = make_cudaPitchedPtr(texels.data(), g.nodes[0] * sizeof(float4), g.nodes[0],
-                                    g.nodes[1]);
+  copy.srcPtr =
+      make_cudaPitchedPtr(texels.data(), g.nodes[0] * sizeof(float4), g.nodes[0], g.nodes[1]);
   copy.dstArray = array_;
   copy.extent = extent;
   copy.kind = cudaMemcpyHostToDevice;
@@ -34,7 +34,8 @@ DeviceTexture::DeviceTexture(const GridField& field, TextureMode mode) {
   resource.resType = cudaResourceTypeArray;
   resource.res.array.array = array_;
   cudaTextureDesc texture{};
-  for (auto& address : texture.addressMode) address = cudaAddressModeClamp;
+  for (auto& address : texture.addressMode)
+    address = cudaAddressModeClamp;
   texture.filterMode =
       mode == TextureMode::kHardwareLinear ? cudaFilterModeLinear : cudaFilterModePoint;
   texture.readMode = cudaReadModeElementType;
@@ -45,8 +46,10 @@ DeviceTexture::DeviceTexture(const GridField& field, TextureMode mode) {
 
 DeviceTexture::~DeviceTexture() {
   // Destructors must not throw; a failure here means the context is already gone.
-  if (sampler_.texture) cudaDestroyTextureObject(sampler_.texture);
-  if (array_) cudaFreeArray(array_);
+  if (sampler_.texture)
+    cudaDestroyTextureObject(sampler_.texture);
+  if (array_)
+    cudaFreeArray(array_);
 }
 
 namespace {
@@ -54,20 +57,22 @@ namespace {
 __global__ void sample_kernel(TextureField field, const Vec3* points, FieldGradientSample* out,
                               int count) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < count) out[i] = field.sample_with_gradient(points[i]);
+  if (i < count)
+    out[i] = field.sample_with_gradient(points[i]);
 }
 
 }  // namespace
 
 std::vector<FieldGradientSample> sample_field_gpu(const GridField& field, TextureMode mode,
                                                   const std::vector<Vec3>& points_ric_m) {
-  if (points_ric_m.empty()) return {};
+  if (points_ric_m.empty())
+    return {};
   const DeviceTexture texture(field, mode);
   const auto d_points = device_copy_of(points_ric_m);
   const auto d_out = device_zeros<FieldGradientSample>(points_ric_m.size());
   const int count = static_cast<int>(points_ric_m.size());
   sample_kernel<<<(count + 127) / 128, 128>>>(texture.sampler(), d_points.get(), d_out.get(),
-                                               count);
+                                              count);
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   return host_copy_of(d_out, points_ric_m.size());
 }

@@ -39,7 +39,8 @@ struct TextureField {
   // The gradient always comes from the 8 corner values: the filtered fetch has no derivative.
   EGLIDER_HD FieldGradientSample sample_with_gradient(Vec3 r) const {
     FieldGradientSample s = trilinear_with_gradient(geometry, TexturePointFetch{texture}, r);
-    if (mode == TextureMode::kHardwareLinear) s.value = hardware_sample(r);
+    if (mode == TextureMode::kHardwareLinear)
+      s.value = hardware_sample(r);
     return scaled_sample(s, scale);
   }
 
@@ -51,7 +52,8 @@ struct TextureField {
   EGLIDER_HD FieldSample hardware_sample(Vec3 r) const {
     const MirroredPoint m = mirror_into_domain(geometry, r);
     const GridCell cell = locate_cell(geometry, m.r_ric_m);
-    if (!cell.inside) return {{0.0, 0.0, 0.0}, 0.0, false};
+    if (!cell.inside)
+      return {{0.0, 0.0, 0.0}, 0.0, false};
 #ifdef __CUDA_ARCH__
     const float4 v = tex3D<float4>(texture, static_cast<float>(cell.i + cell.fx + 0.5),
                                    static_cast<float>(cell.j + cell.fy + 0.5),

@@ -28,14 +28,14 @@ EGLIDER_HD Dopri5Trial<N> dopri5_trial(const Rhs& f, double t, const StateVector
   const S* p3[3] = {&k1, &k2, &k3};
   const S k4 = f(t + 4.0 * h / 5.0, rk_combine(y, h, {44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0}, p3));
   const S* p4[4] = {&k1, &k2, &k3, &k4};
-  const S k5 = f(t + 8.0 * h / 9.0,
-                 rk_combine(y, h,
-                            {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0},
-                            p4));
+  const S k5 =
+      f(t + 8.0 * h / 9.0,
+        rk_combine(y, h, {19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0},
+                   p4));
   const S* p5[5] = {&k1, &k2, &k3, &k4, &k5};
   const S k6 = f(t + h, rk_combine(y, h,
-                                   {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0,
-                                    49.0 / 176.0, -5103.0 / 18656.0},
+                                   {9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0,
+                                    -5103.0 / 18656.0},
                                    p5));
   const S* p6[5] = {&k1, &k3, &k4, &k5, &k6};
   Dopri5Trial<N> trial;
@@ -72,8 +72,8 @@ EGLIDER_HD StateVector<N> dopri5_interpolate(const StateVector<N>& y0, const Sta
     const double diff = step.y1.y[j] - y0.y[j];
     const double bspl = h * k1.y[j] - diff;
     const double c4 = diff - h * step.k7.y[j] - bspl;
-    out.y[j] = y0.y[j] +
-               theta * (diff + one_minus * (bspl + theta * (c4 + one_minus * step.dense.y[j])));
+    out.y[j] =
+        y0.y[j] + theta * (diff + one_minus * (bspl + theta * (c4 + one_minus * step.dense.y[j])));
   }
   return out;
 }
@@ -81,7 +81,8 @@ EGLIDER_HD StateVector<N> dopri5_interpolate(const StateVector<N>& y0, const Sta
 // Hairer's step-size factor with safety 0.9, bounded to [0.2, 5] (1 after a rejection).
 EGLIDER_HD double dopri5_step_factor(double error_norm, bool after_rejection) {
   const double max_factor = after_rejection ? 1.0 : 5.0;
-  if (error_norm == 0.0) return max_factor;
+  if (error_norm == 0.0)
+    return max_factor;
   const double factor = 0.9 * std::pow(error_norm, -0.2);
   return std::fmin(max_factor, std::fmax(0.2, factor));
 }

@@ -45,17 +45,20 @@ EGLIDER_HD double locate_event_theta(const EventFunction& g, const Interpolant& 
   for (int iteration = 0; iteration < 200 && (hi - lo) * std::fabs(h) > time_tolerance_s;
        ++iteration) {
     double mid = (g_lo - g_hi) != 0.0 ? lo + (hi - lo) * g_lo / (g_lo - g_hi) : 0.5 * (lo + hi);
-    if (!(mid > lo && mid < hi) || iteration % 8 == 7) mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi) || iteration % 8 == 7)
+      mid = 0.5 * (lo + hi);
     const double g_mid = g(interp(mid));
     if (g_mid > 0.0) {
       lo = mid;
       g_lo = g_mid;
-      if (stuck_side == -1) g_hi *= 0.5;
+      if (stuck_side == -1)
+        g_hi *= 0.5;
       stuck_side = -1;
     } else {
       hi = mid;
       g_hi = g_mid;
-      if (stuck_side == 1) g_lo *= 0.5;
+      if (stuck_side == 1)
+        g_lo *= 0.5;
       stuck_side = 1;
     }
   }

@@ -36,8 +36,8 @@ struct TranslationalRhs {
   EGLIDER_HD TranslationalState operator()(double t_s, const TranslationalState& s) const {
     const Vec3 r = position_m(s);
     const Vec3 v = velocity_m_s(s);
-    const Vec3 a = force_acceleration_m_s2(model, field, t_s, r) +
-                   frame_acceleration(model.frame, t_s, r, v);
+    const Vec3 a =
+        force_acceleration_m_s2(model, field, t_s, r) + frame_acceleration(model.frame, t_s, r, v);
     return make_translational_state(v, a);
   }
 

@@ -26,12 +26,15 @@ EGLIDER_HD Mat3 point_mass_gradient(double mu_m3_s2, Vec3 r) {
   const double c[3] = {r.x, r.y, r.z};
   Mat3 g;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) g.m[i][j] = scale * (3.0 * c[i] * c[j] / r2 - (i == j ? 1.0 : 0.0));
+    for (int j = 0; j < 3; ++j)
+      g.m[i][j] = scale * (3.0 * c[i] * c[j] / r2 - (i == j ? 1.0 : 0.0));
   return g;
 }
 
 // Potential energy per unit mass (m^2/s^2), negative: -mu / r.
-EGLIDER_HD double point_mass_potential(double mu_m3_s2, Vec3 r) { return -mu_m3_s2 / norm(r); }
+EGLIDER_HD double point_mass_potential(double mu_m3_s2, Vec3 r) {
+  return -mu_m3_s2 / norm(r);
+}
 
 EGLIDER_HD Vec3 gravity_acceleration(const GravityModel& gravity, Vec3 r) {
   return point_mass_acceleration(gravity.mu_m3_s2, r);

@@ -28,8 +28,8 @@ struct FrameModel {
 struct OrbitState {
   double true_anomaly_rad;
   double sun_distance_m;
-  double true_anomaly_rate_rad_s;   // thetadot, eq. 2 (h / d^2)
-  double true_anomaly_accel_rad_s2; // thetaddot, eq. 3
+  double true_anomaly_rate_rad_s;    // thetadot, eq. 2 (h / d^2)
+  double true_anomaly_accel_rad_s2;  // thetaddot, eq. 3
 };
 
 // Solves Kepler's equation M = E - e sin E for E (elliptic, 0 <= e < 1) by Newton's method from
@@ -37,14 +37,17 @@ struct OrbitState {
 EGLIDER_HD double solve_kepler_eccentric_anomaly(double mean_anomaly_rad, double e) {
   const double two_pi = 2.0 * constants::kPi;
   double m = std::fmod(mean_anomaly_rad, two_pi);
-  if (m > constants::kPi) m -= two_pi;
-  if (m < -constants::kPi) m += two_pi;
+  if (m > constants::kPi)
+    m -= two_pi;
+  if (m < -constants::kPi)
+    m += two_pi;
   double ecc_anomaly = m + 0.85 * e * (std::sin(m) >= 0.0 ? 1.0 : -1.0);
   for (int iteration = 0; iteration < 50; ++iteration) {
     const double f = ecc_anomaly - e * std::sin(ecc_anomaly) - m;
     const double step = f / (1.0 - e * std::cos(ecc_anomaly));
     ecc_anomaly -= step;
-    if (std::fabs(step) < 1e-15 * (1.0 + std::fabs(ecc_anomaly))) break;
+    if (std::fabs(step) < 1e-15 * (1.0 + std::fabs(ecc_anomaly)))
+      break;
   }
   // Restore the full revolutions removed above so theta(t) stays continuous.
   return ecc_anomaly + (mean_anomaly_rad - m);
@@ -60,8 +63,9 @@ EGLIDER_HD double true_from_eccentric_anomaly(double ecc_anomaly_rad, double e) 
 }
 
 EGLIDER_HD double mean_from_true_anomaly(double true_anomaly_rad, double e) {
-  const double ecc_anomaly = 2.0 * std::atan2(std::sqrt(1.0 - e) * std::sin(0.5 * true_anomaly_rad),
-                                              std::sqrt(1.0 + e) * std::cos(0.5 * true_anomaly_rad));
+  const double ecc_anomaly =
+      2.0 * std::atan2(std::sqrt(1.0 - e) * std::sin(0.5 * true_anomaly_rad),
+                       std::sqrt(1.0 + e) * std::cos(0.5 * true_anomaly_rad));
   return ecc_anomaly - e * std::sin(ecc_anomaly);
 }
 
@@ -81,7 +85,8 @@ EGLIDER_HD OrbitState orbit_state_at(const HeliocentricOrbit& orbit, double t_s)
 
 // Sun distance that sets the SRP flux: constant (the semi-major axis) under Clohessy-Wiltshire.
 EGLIDER_HD double sun_distance_m(const FrameModel& frame, double t_s) {
-  if (frame.kind == FrameModelKind::kClohessyWiltshire) return frame.orbit.semi_major_axis_m;
+  if (frame.kind == FrameModelKind::kClohessyWiltshire)
+    return frame.orbit.semi_major_axis_m;
   return orbit_state_at(frame.orbit, t_s).sun_distance_m;
 }
 
@@ -92,8 +97,8 @@ EGLIDER_HD Vec3 frame_acceleration(const FrameModel& frame, double t_s, Vec3 r, 
     return {2.0 * n * v.y + 3.0 * n * n * r.x, -2.0 * n * v.x, -n * n * r.z};
   }
   const OrbitState os = orbit_state_at(frame.orbit, t_s);
-  const double tidal = frame.orbit.sun_mu_m3_s2 / (os.sun_distance_m * os.sun_distance_m *
-                                                   os.sun_distance_m);
+  const double tidal =
+      frame.orbit.sun_mu_m3_s2 / (os.sun_distance_m * os.sun_distance_m * os.sun_distance_m);
   const double w = os.true_anomaly_rate_rad_s;
   const double wdot = os.true_anomaly_accel_rad_s2;
   return {2.0 * tidal * r.x + wdot * r.y + w * w * r.x + 2.0 * w * v.y,

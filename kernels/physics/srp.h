@@ -26,7 +26,9 @@ struct SrpModel {
 };
 
 // In RIC the Sun lies along -x from the body, and sunlight travels along +x.
-EGLIDER_HD Vec3 sun_direction_ric() { return {-1.0, 0.0, 0.0}; }
+EGLIDER_HD Vec3 sun_direction_ric() {
+  return {-1.0, 0.0, 0.0};
+}
 
 EGLIDER_HD double cannonball_factor(OpticalCoefficients c) {
   return c.specular + 13.0 / 9.0 * c.diffuse + c.absorbed;
@@ -36,7 +38,8 @@ EGLIDER_HD double cannonball_factor(OpticalCoefficients c) {
 EGLIDER_HD Vec3 facet_srp_force_N(double pressure_N_m2, double area_m2, Vec3 normal, Vec3 sun_dir,
                                   OpticalCoefficients c) {
   const double cos_a = dot(normal, sun_dir);
-  if (cos_a <= 0.0) return {0.0, 0.0, 0.0};
+  if (cos_a <= 0.0)
+    return {0.0, 0.0, 0.0};
   const double scale = -pressure_N_m2 * area_m2 * cos_a;
   return scale * ((2.0 * c.specular * cos_a + 2.0 / 3.0 * c.diffuse) * normal +
                   (c.diffuse + c.absorbed) * sun_dir);
@@ -44,7 +47,8 @@ EGLIDER_HD Vec3 facet_srp_force_N(double pressure_N_m2, double area_m2, Vec3 nor
 
 EGLIDER_HD double cylindrical_shadow_factor(Vec3 r, Vec3 sun_dir, double body_radius_m) {
   const double along = dot(r, sun_dir);
-  if (along >= 0.0) return 1.0;
+  if (along >= 0.0)
+    return 1.0;
   const Vec3 lateral = r - along * sun_dir;
   return norm(lateral) < body_radius_m ? 0.0 : 1.0;
 }
@@ -61,9 +65,12 @@ EGLIDER_HD double conical_shadow_factor(Vec3 r, Vec3 sun_dir, double sun_distanc
   double cos_c = -dot(r, to_sun) / (r_m * to_sun_m);
   cos_c = cos_c > 1.0 ? 1.0 : (cos_c < -1.0 ? -1.0 : cos_c);
   const double c = std::acos(cos_c);
-  if (c >= a + b) return 1.0;
-  if (c < b - a) return 0.0;
-  if (c < a - b) return 1.0 - b * b / (a * a);
+  if (c >= a + b)
+    return 1.0;
+  if (c < b - a)
+    return 0.0;
+  if (c < a - b)
+    return 1.0 - b * b / (a * a);
   const double x = (c * c + a * a - b * b) / (2.0 * c);
   const double y = std::sqrt(a * a - x * x);
   const double overlap = a * a * std::acos(x / a) + b * b * std::acos((c - x) / b) - c * y;
@@ -84,7 +91,8 @@ EGLIDER_HD double shadow_factor(const SrpModel& srp, Vec3 r, double sun_distance
 
 // Cannonball acceleration (m/s^2) with the 1/d^2 flux scaling and the shadow factor applied.
 EGLIDER_HD Vec3 srp_acceleration(const SrpModel& srp, Vec3 r, double sun_distance_m) {
-  if (!srp.enabled) return {0.0, 0.0, 0.0};
+  if (!srp.enabled)
+    return {0.0, 0.0, 0.0};
   const double au_over_d = constants::kAstronomicalUnit_m / sun_distance_m;
   const double magnitude =
       srp.acceleration_1au_m_s2 * au_over_d * au_over_d * shadow_factor(srp, r, sun_distance_m);

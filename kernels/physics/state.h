@@ -37,7 +37,8 @@ EGLIDER_HD StateVector<N> rk_combine(const StateVector<N>& base, double h, const
   StateVector<N> out;
   for (int j = 0; j < N; ++j) {
     double sum = 0.0;
-    for (int i = 0; i < K; ++i) sum += c[i] * k[i]->y[j];
+    for (int i = 0; i < K; ++i)
+      sum += c[i] * k[i]->y[j];
     out.y[j] = base.y[j] + h * sum;
   }
   return out;
@@ -46,7 +47,8 @@ EGLIDER_HD StateVector<N> rk_combine(const StateVector<N>& base, double h, const
 template <int N>
 EGLIDER_HD bool all_finite(const StateVector<N>& s) {
   for (int j = 0; j < N; ++j)
-    if (!std::isfinite(s.y[j])) return false;
+    if (!std::isfinite(s.y[j]))
+      return false;
   return true;
 }
 

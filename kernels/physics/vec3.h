@@ -11,21 +11,37 @@ struct Vec3 {
   double x, y, z;
 };
 
-EGLIDER_HD Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-EGLIDER_HD Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-EGLIDER_HD Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
-EGLIDER_HD Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-EGLIDER_HD Vec3 operator*(Vec3 a, double s) { return s * a; }
+EGLIDER_HD Vec3 operator+(Vec3 a, Vec3 b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+EGLIDER_HD Vec3 operator-(Vec3 a, Vec3 b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+EGLIDER_HD Vec3 operator-(Vec3 a) {
+  return {-a.x, -a.y, -a.z};
+}
+EGLIDER_HD Vec3 operator*(double s, Vec3 a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+EGLIDER_HD Vec3 operator*(Vec3 a, double s) {
+  return s * a;
+}
 EGLIDER_HD Vec3& operator+=(Vec3& a, Vec3 b) {
   a = a + b;
   return a;
 }
-EGLIDER_HD double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+EGLIDER_HD double dot(Vec3 a, Vec3 b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 EGLIDER_HD Vec3 cross(Vec3 a, Vec3 b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-EGLIDER_HD double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
-EGLIDER_HD bool all_finite(Vec3 a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
+EGLIDER_HD double norm(Vec3 a) {
+  return std::sqrt(dot(a, a));
+}
+EGLIDER_HD bool all_finite(Vec3 a) {
+  return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z);
+}
 
 // Row-major 3x3 matrix.
 struct Mat3 {
@@ -37,6 +53,8 @@ EGLIDER_HD Vec3 operator*(const Mat3& a, Vec3 v) {
           a.m[1][0] * v.x + a.m[1][1] * v.y + a.m[1][2] * v.z,
           a.m[2][0] * v.x + a.m[2][1] * v.y + a.m[2][2] * v.z};
 }
-EGLIDER_HD double trace(const Mat3& a) { return a.m[0][0] + a.m[1][1] + a.m[2][2]; }
+EGLIDER_HD double trace(const Mat3& a) {
+  return a.m[0][0] + a.m[1][1] + a.m[2][2];
+}
 
 }  // namespace eglider

@@ -18,9 +18,9 @@ FieldData linear_field(const GridGeometry& geometry, Vec3 gradient_V_m, double o
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const Vec3 grid = geometry.grid_origin_m +
-                          Vec3{i * geometry.spacing_m.x, j * geometry.spacing_m.y,
-                               k * geometry.spacing_m.z};
+        const Vec3 grid =
+            geometry.grid_origin_m +
+            Vec3{i * geometry.spacing_m.x, j * geometry.spacing_m.y, k * geometry.spacing_m.z};
         const Vec3 r = grid - geometry.body_center_grid_m;
         double* n = &field.nodes[4ull * (i + nx * (j + static_cast<size_t>(ny) * k))];
         n[0] = -gradient_V_m.x;
@@ -58,7 +58,8 @@ TEST_CASE("Trilinear interpolation reproduces a linear potential exactly", "[fie
     CHECK(s.value.e_field_V_m.x == Approx(-gradient.x).margin(1e-14));
     CHECK(s.value.e_field_V_m.y == Approx(-gradient.y).margin(1e-14));
     for (const auto& row : s.grad_e_V_m2.m)
-      for (double v : row) CHECK(std::fabs(v) < 1e-13);
+      for (double v : row)
+        CHECK(std::fabs(v) < 1e-13);
   }
 }
 
@@ -69,7 +70,8 @@ TEST_CASE("The gradient tensor is the derivative of the interpolant", "[fields]"
   FieldData field;
   field.geometry = g;
   field.nodes.resize(4ull * 9 * 6 * 5);
-  for (size_t n = 0; n < field.nodes.size(); ++n) field.nodes[n] = std::sin(0.37 * n);
+  for (size_t n = 0; n < field.nodes.size(); ++n)
+    field.nodes[n] = std::sin(0.37 * n);
   const GridField view = field.view();
   const Vec3 r{-1.0, 2.1, 3.3};
   const FieldGradientSample s = view.sample_with_gradient(r);
@@ -85,8 +87,7 @@ TEST_CASE("The gradient tensor is the derivative of the interpolant", "[fields]"
   }
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      CHECK(s.grad_e_V_m2.m[i][j] ==
-            Approx(0.5 * (numeric[i][j] + numeric[j][i])).margin(1e-8));
+      CHECK(s.grad_e_V_m2.m[i][j] == Approx(0.5 * (numeric[i][j] + numeric[j][i])).margin(1e-8));
 }
 
 TEST_CASE("Quarter-domain mirroring flips E_y and E_z and keeps phi even", "[fields]") {
@@ -94,7 +95,8 @@ TEST_CASE("Quarter-domain mirroring flips E_y and E_z and keeps phi even", "[fie
   FieldData field;
   field.geometry = g;
   field.nodes.resize(4ull * 9 * 6 * 5);
-  for (size_t n = 0; n < field.nodes.size(); ++n) field.nodes[n] = std::cos(0.11 * n) + 0.1 * n;
+  for (size_t n = 0; n < field.nodes.size(); ++n)
+    field.nodes[n] = std::cos(0.11 * n) + 0.1 * n;
   const GridField view = field.view();
   const Vec3 r{1.3, 2.2, 3.1};
   const FieldGradientSample base = view.sample_with_gradient(r);
@@ -118,19 +120,21 @@ TEST_CASE("On a mirror plane the gradient is the mean of both sides", "[fields]"
   FieldData field;
   field.geometry = g;
   field.nodes.resize(4ull * 9 * 6 * 5);
-  for (size_t n = 0; n < field.nodes.size(); ++n) field.nodes[n] = std::cos(0.11 * n) + 0.1 * n;
+  for (size_t n = 0; n < field.nodes.size(); ++n)
+    field.nodes[n] = std::cos(0.11 * n) + 0.1 * n;
   const GridField view = field.view();
   const Vec3 on_plane{1.3, 0.0, 2.1};
   const double h = 1e-6;
   const FieldGradientSample s = view.sample_with_gradient(on_plane);
-  const double left = (view.sample(on_plane).e_field_V_m.x -
-                       view.sample({1.3, -h, 2.1}).e_field_V_m.x) / h;
-  const double right = (view.sample({1.3, h, 2.1}).e_field_V_m.x -
-                        view.sample(on_plane).e_field_V_m.x) / h;
+  const double left =
+      (view.sample(on_plane).e_field_V_m.x - view.sample({1.3, -h, 2.1}).e_field_V_m.x) / h;
+  const double right =
+      (view.sample({1.3, h, 2.1}).e_field_V_m.x - view.sample(on_plane).e_field_V_m.x) / h;
   CHECK(left == Approx(-right).epsilon(1e-6));  // the kink: E_x is even in y
   // dE_x/dy averages to 0 on the plane, so the symmetrised entry is half of dE_y/dx.
   const double dey_dx = (view.sample({1.3 + h, 0.0, 2.1}).e_field_V_m.y -
-                         view.sample({1.3 - h, 0.0, 2.1}).e_field_V_m.y) / (2 * h);
+                         view.sample({1.3 - h, 0.0, 2.1}).e_field_V_m.y) /
+                        (2 * h);
   CHECK(s.grad_e_V_m2.m[0][1] == Approx(0.5 * dey_dx).margin(1e-6));
 }
 

@@ -30,7 +30,8 @@ FieldData sample_field() {
   field.geometry.body_center_grid_m = {2.8, 0.0, 0.0};
   field.geometry.symmetry = FieldSymmetry::kQuarterYZ;
   field.nodes.resize(4 * 5 * 4 * 3);
-  for (size_t n = 0; n < field.nodes.size(); ++n) field.nodes[n] = std::sin(0.3 * n) * 10.0;
+  for (size_t n = 0; n < field.nodes.size(); ++n)
+    field.nodes[n] = std::sin(0.3 * n) * 10.0;
   field.metadata.source = "synthetic:test";
   field.metadata.synthetic = true;
   field.metadata.model_parameters = {{"amplitude_V", 10.0}};
@@ -46,7 +47,8 @@ TEST_CASE("Native field files round-trip every value and attribute", "[fields][n
   REQUIRE(is_native_field_file(path));
   const FieldData back = read_native_field(path);
   CHECK(back.nodes == field.nodes);  // FP64 stored: bit-exact
-  for (int a = 0; a < 3; ++a) CHECK(back.geometry.nodes[a] == field.geometry.nodes[a]);
+  for (int a = 0; a < 3; ++a)
+    CHECK(back.geometry.nodes[a] == field.geometry.nodes[a]);
   CHECK(back.geometry.spacing_m.x == Approx(1.4).epsilon(1e-15));
   CHECK(back.geometry.body_center_grid_m.x == 2.8);
   CHECK(back.geometry.symmetry == FieldSymmetry::kQuarterYZ);
@@ -122,7 +124,8 @@ std::string write_raw(const std::string& name, Defect defect) {
   f.string_attribute("symmetry", "none");
   f.double_attribute("body_center_grid_m", {1.0, 1.0, 1.0});
   std::vector<double> x = {0.0, 1.0, 2.0};
-  if (defect == Defect::kNonUniformSpacing) x = {0.0, 1.0, 2.5};
+  if (defect == Defect::kNonUniformSpacing)
+    x = {0.0, 1.0, 2.5};
   if (defect == Defect::kHugeAxis) {
     f.dataset("x_m", {1000000000000ull}, {}, "m");
   } else {
@@ -131,12 +134,15 @@ std::string write_raw(const std::string& name, Defect defect) {
   f.dataset("y_m", {2}, {0.0, 1.0}, "m");
   f.dataset("z_m", {2}, {0.0, 1.0}, "m");
   std::vector<double> values(12, 0.5);
-  if (defect == Defect::kNaN) values[7] = std::nan("");
+  if (defect == Defect::kNaN)
+    values[7] = std::nan("");
   const char* names[4] = {"E_x", "E_y", "E_z", "phi"};
   for (int c = 0; c < 4; ++c) {
-    if (c == 3 && defect == Defect::kMissingPhi) continue;
+    if (c == 3 && defect == Defect::kMissingPhi)
+      continue;
     const char* units = c < 3 ? "V m-1" : "V";
-    if (c == 1 && defect == Defect::kWrongUnits) units = "V/cm";
+    if (c == 1 && defect == Defect::kWrongUnits)
+      units = "V/cm";
     if (c == 2 && defect == Defect::kShape) {
       f.dataset(names[c], {2, 3, 2}, values, units);
     } else {
@@ -181,7 +187,11 @@ TEST_CASE("Truncated and non-HDF5 files are refused", "[fields][native]") {
   std::remove(good.c_str());
 
   const std::string text = temp_path("not_hdf5.h5");
-  { std::FILE* f = std::fopen(text.c_str(), "w"); std::fputs("E,phi\n1,2\n", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(text.c_str(), "w");
+    std::fputs("E,phi\n1,2\n", f);
+    std::fclose(f);
+  }
   CHECK_THROWS_WITH(read_native_field(text), Catch::Contains("is not an HDF5 file"));
   std::remove(text.c_str());
   CHECK_THROWS_WITH(read_native_field(temp_path("absent.h5")), Catch::Contains("cannot open"));

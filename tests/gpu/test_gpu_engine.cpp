@@ -33,15 +33,16 @@ TEST_CASE("GPU campaign backend reproduces the CPU backend on the default campai
   for (long long i = 0; i < request.samples; ++i) {
     REQUIRE(std::memcmp(&cpu.outputs.draws[i], &gpu.outputs.draws[i], sizeof(SampleDraws)) == 0);
     mismatches += cpu.outputs.results[i].outcome != gpu.outputs.results[i].outcome;
-    differences.push_back(norm(cpu.outputs.results[i].final_position_m -
-                               gpu.outputs.results[i].final_position_m) /
-                          norm(cpu.outputs.results[i].final_position_m));
+    differences.push_back(
+        norm(cpu.outputs.results[i].final_position_m - gpu.outputs.results[i].final_position_m) /
+        norm(cpu.outputs.results[i].final_position_m));
   }
   std::sort(differences.begin(), differences.end());
-  std::printf("engine GPU vs CPU, default campaign, %lld samples: outcome mismatches %lld, "
-              "relative position difference median %.2e max %.2e; held CPU %lld GPU %lld\n",
-              request.samples, mismatches, differences[differences.size() / 2], differences.back(),
-              cpu.summary.counts[0], gpu.summary.counts[0]);
+  std::printf(
+      "engine GPU vs CPU, default campaign, %lld samples: outcome mismatches %lld, "
+      "relative position difference median %.2e max %.2e; held CPU %lld GPU %lld\n",
+      request.samples, mismatches, differences[differences.size() / 2], differences.back(),
+      cpu.summary.counts[0], gpu.summary.counts[0]);
   CHECK(mismatches <= request.samples / 200);
   CHECK(differences[differences.size() / 2] < 1e-6);
 }

@@ -40,7 +40,8 @@ FieldData study_like_field(bool round_to_float) {
     for (int j = 0; j < 31; ++j)
       for (int i = 0; i < 121; ++i) {
         Vec3 r{i * 1.4 - 56.0, j * 1.4, k * 1.4};
-        if (norm(r) < 14.0) r = (14.0 / norm(r)) * r;  // continue the surface value inside
+        if (norm(r) < 14.0)
+          r = (14.0 / norm(r)) * r;  // continue the surface value inside
         const double d = norm(r), mu = -r.x / d, e = std::exp(-(d - 14.0) / lambda);
         // phi = (a0/d + a1 mu/d^2) e; E = -grad phi.
         const double phi = (a0 / d + a1 * mu / (d * d)) * e;
@@ -62,7 +63,8 @@ std::vector<Vec3> random_points(int count) {
   std::vector<Vec3> points;
   while (static_cast<int>(points.size()) < count) {
     const Vec3 r{x(rng), yz(rng), yz(rng)};
-    if (norm(r) > 14.0) points.push_back(r);
+    if (norm(r) > 14.0)
+      points.push_back(r);
   }
   return points;
 }
@@ -107,10 +109,11 @@ TEST_CASE("Texture modes against the CPU FP64 path on a sheath-like study grid",
       compare(cpu, sample_field_gpu(cpu, TextureMode::kPrecise, points), points);
   const ErrorStats hardware =
       compare(cpu, sample_field_gpu(cpu, TextureMode::kHardwareLinear, points), points);
-  std::printf("texture error vs CPU FP64 (1e5 points): precise |dE|/|E| max %.2e rms %.2e, "
-              "|dphi| max %.2e V; hardware-linear |dE|/|E| max %.2e rms %.2e, |dphi| max %.2e V\n",
-              precise.max_e_rel, precise.rms_e_rel, precise.max_phi_abs, hardware.max_e_rel,
-              hardware.rms_e_rel, hardware.max_phi_abs);
+  std::printf(
+      "texture error vs CPU FP64 (1e5 points): precise |dE|/|E| max %.2e rms %.2e, "
+      "|dphi| max %.2e V; hardware-linear |dE|/|E| max %.2e rms %.2e, |dphi| max %.2e V\n",
+      precise.max_e_rel, precise.rms_e_rel, precise.max_phi_abs, hardware.max_e_rel,
+      hardware.rms_e_rel, hardware.max_phi_abs);
   // float rounding of the nodes: 2^-24 relative per node value.
   CHECK(precise.max_e_rel < 1e-6);
   CHECK(precise.max_phi_abs < 1e-5);
@@ -129,11 +132,12 @@ TEST_CASE("Texture modes against the CPU FP64 path on the pic-like field", "[gpu
       compare(cpu, sample_field_gpu(cpu, TextureMode::kPrecise, points), points);
   const ErrorStats hardware =
       compare(cpu, sample_field_gpu(cpu, TextureMode::kHardwareLinear, points), points);
-  std::printf("pic-like texture error vs CPU FP64 (1e5 points): precise |dE|/|E| max %.2e rms "
-              "%.2e, |dphi| max %.2e V; hardware-linear |dE|/|E| max %.2e rms %.2e, |dphi| max "
-              "%.2e V\n",
-              precise.max_e_rel, precise.rms_e_rel, precise.max_phi_abs, hardware.max_e_rel,
-              hardware.rms_e_rel, hardware.max_phi_abs);
+  std::printf(
+      "pic-like texture error vs CPU FP64 (1e5 points): precise |dE|/|E| max %.2e rms "
+      "%.2e, |dphi| max %.2e V; hardware-linear |dE|/|E| max %.2e rms %.2e, |dphi| max "
+      "%.2e V\n",
+      precise.max_e_rel, precise.rms_e_rel, precise.max_phi_abs, hardware.max_e_rel,
+      hardware.rms_e_rel, hardware.max_phi_abs);
   CHECK(precise.max_e_rel < 1e-5);
   CHECK(precise.max_phi_abs < 1e-5);
   CHECK(hardware.rms_e_rel > 10.0 * precise.rms_e_rel);
@@ -149,13 +153,15 @@ TEST_CASE("GPU propagation through the texture matches the CPU grid path", "[gpu
   model.gravity = {GravityModelKind::kPointMass, 0.0017};
   model.srp = {true, 5.4e-8, ShadowModelKind::kNone, 14.0};
   model.charge_to_mass_C_kg = -2e-6;
-  const PropagationSettings settings{IntegratorKind::kRk4, 5.0, 3600.0, 1e-10, 1e-12, 1e-6,
-                                     3600.0, 100000000LL, {14.0, 500.0, 1e-6, true}};
+  const PropagationSettings settings{
+      IntegratorKind::kRk4,     5.0, 3600.0, 1e-10, 1e-12, 1e-6, 3600.0, 100000000LL,
+      {14.0, 500.0, 1e-6, true}};
   std::vector<TranslationalState> states;
   for (int i = 0; i < 512; ++i)
-    states.push_back(make_translational_state({-40.0 + 0.01 * i, 0.5 * (i % 13) - 3.0, 1.0},
-                                              {0.0, 0.0, 0.0}));
-  const auto gpu = propagate_batch_gpu(model, field.view(), TextureMode::kPrecise, settings, states);
+    states.push_back(
+        make_translational_state({-40.0 + 0.01 * i, 0.5 * (i % 13) - 3.0, 1.0}, {0.0, 0.0, 0.0}));
+  const auto gpu =
+      propagate_batch_gpu(model, field.view(), TextureMode::kPrecise, settings, states);
   const TranslationalRhs<GridField> rhs{model, field.view()};
   for (size_t i = 0; i < states.size(); ++i) {
     NullObserver observer;

@@ -43,7 +43,8 @@ std::vector<TranslationalState> initial_states(int count) {
 void check_backends_agree(IntegratorKind integrator) {
   const DynamicsModel model = reference_model();
   const UniformField field{{0.1, 0.02, -0.01}};
-  PropagationSettings settings{integrator, 5.0,         20000.0, 1e-10, 1e-12, 1e-6,
+  PropagationSettings settings{integrator, 5.0,         20000.0,
+                               1e-10,      1e-12,       1e-6,
                                2000.0,     100000000LL, {14.0, 200.0, 1e-6, false}};
   const auto states = initial_states(1000);
   const auto gpu = propagate_batch_gpu(model, field, settings, states);
@@ -64,10 +65,11 @@ void check_backends_agree(IntegratorKind integrator) {
   }
   std::sort(differences.begin(), differences.end());
   const double p99 = differences[differences.size() * 99 / 100];
-  std::printf("%s: %d impacts, %d completed; relative position difference GPU-CPU: median %.2e, "
-              "99th percentile %.2e, max %.2e\n",
-              integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5", impacts, completed,
-              differences[differences.size() / 2], p99, differences.back());
+  std::printf(
+      "%s: %d impacts, %d completed; relative position difference GPU-CPU: median %.2e, "
+      "99th percentile %.2e, max %.2e\n",
+      integrator == IntegratorKind::kRk4 ? "rk4" : "dopri5", impacts, completed,
+      differences[differences.size() / 2], p99, differences.back());
   CHECK(differences[differences.size() / 2] < 1e-13);
   CHECK(p99 < 1e-8);
   // The batch must exercise both the event path and full-duration runs.
@@ -84,8 +86,9 @@ TEST_CASE("GPU dopri5 reproduces the Clohessy-Wiltshire closed form", "[gpu]") {
                  {constants::kAstronomicalUnit_m, 0.0, n,
                   n * n * std::pow(constants::kAstronomicalUnit_m, 3), 0.0}};
   model.gravity = {GravityModelKind::kPointMass, 0.0};
-  const PropagationSettings settings{IntegratorKind::kDopri5, 60.0, 864000.0, 1e-12, 1e-15, 1e-6,
-                                     1e6, 100000000LL, {0.0, 1e9, 1e-6, false}};
+  const PropagationSettings settings{
+      IntegratorKind::kDopri5, 60.0, 864000.0, 1e-12, 1e-15, 1e-6, 1e6, 100000000LL,
+      {0.0, 1e9, 1e-6, false}};
   const std::vector<TranslationalState> states(
       256, make_translational_state({10.0, -5.0, 3.0}, {1e-4, -2e-5, 5e-5}));
   const auto gpu = propagate_batch_gpu(model, UniformField{{0.0, 0.0, 0.0}}, settings, states);

@@ -22,7 +22,7 @@ test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure --no-tests=error -j $(JOBS)
 
 format:
-	clang-format -i $$(git ls-files '*.h' '*.cpp' '*.cu')
+	clang-format -i $$(git ls-files "*.h" "*.cpp" "*.cu" "*.cuh")
 
 clean:
 	rm -rf $(BUILD_DIR)

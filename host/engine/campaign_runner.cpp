@@ -50,26 +50,28 @@ CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& req
   if (have_gpu) {
 #ifdef EGLIDER_HAVE_CUDA
     GpuEngine gpu(engine, field.sampler, request.texture_mode, plan);
+    std::array<long long, kSampleOutcomeCount> counts{};
     for (long long first = 0; first < request.samples; first += request.batch_size) {
       const long long count = std::min(request.batch_size, request.samples - first);
       gpu.run_batch(first, count, run.outputs.results.data() + first,
-                    run.outputs.draws.data() + first);
+                    run.outputs.draws.data() + first, &counts);
       if (progress)
         progress(first + count);
     }
+    run.summary = summary_from_counts(counts);  // reduced on the device
     run.info.backend = "gpu";
     run.info.device = gpu_name;
 #endif
   } else {
     const int threads = request.threads > 0 ? request.threads : default_cpu_threads();
     run_samples_cpu(engine, field, plan, 0, request.samples, threads, &run.outputs, progress);
+    run.summary = summarize_outcomes(run.outputs.results);
     run.info.backend = "cpu";
     run.info.device = fmt::format("CPU, {} threads", threads);
   }
   run.info.runtime_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.info.seed = request.seed;
-  run.summary = summarize_outcomes(run.outputs.results);
   return run;
 }
 

@@ -16,14 +16,21 @@ ProportionInterval wilson_interval(long long k, long long n, double z) {
   return {p, std::fmax(0.0, center - half), std::fmin(1.0, center + half)};
 }
 
-OutcomeSummary summarize_outcomes(const std::vector<SampleResult>& results) {
+OutcomeSummary summary_from_counts(const std::array<long long, kSampleOutcomeCount>& counts) {
   OutcomeSummary summary;
-  summary.samples = static_cast<long long>(results.size());
-  for (const SampleResult& r : results)
-    ++summary.counts[static_cast<int>(r.outcome)];
+  summary.counts = counts;
+  for (long long c : counts)
+    summary.samples += c;
   summary.hold_probability =
-      wilson_interval(summary.counts[static_cast<int>(SampleOutcome::kHeld)], summary.samples);
+      wilson_interval(counts[static_cast<int>(SampleOutcome::kHeld)], summary.samples);
   return summary;
+}
+
+OutcomeSummary summarize_outcomes(const std::vector<SampleResult>& results) {
+  std::array<long long, kSampleOutcomeCount> counts{};
+  for (const SampleResult& r : results)
+    ++counts[static_cast<int>(r.outcome)];
+  return summary_from_counts(counts);
 }
 
 const char* sample_outcome_name(SampleOutcome outcome) {

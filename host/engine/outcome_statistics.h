@@ -24,6 +24,7 @@ struct OutcomeSummary {
 };
 
 OutcomeSummary summarize_outcomes(const std::vector<SampleResult>& results);
+OutcomeSummary summary_from_counts(const std::array<long long, kSampleOutcomeCount>& counts);
 const char* sample_outcome_name(SampleOutcome outcome);
 
 }  // namespace eglider

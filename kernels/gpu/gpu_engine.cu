@@ -1,3 +1,6 @@
+#include <thrust/count.h>
+#include <thrust/execution_policy.h>
+
 #include "kernels/engine/run_sample.h"
 #include "kernels/gpu/cuda_check.h"
 #include "kernels/gpu/device_buffer.cuh"
@@ -18,6 +21,11 @@ __global__ void sample_kernel(EngineSettings settings, Field field,
   results[i] = run_sample(settings, field, *plan, first + i, &sample_draws);
   draws[i] = sample_draws;
 }
+
+struct HasOutcome {
+  SampleOutcome outcome;
+  __device__ bool operator()(const SampleResult& r) const { return r.outcome == outcome; }
+};
 
 }  // namespace
 
@@ -52,7 +60,8 @@ size_t GpuEngine::bytes_per_sample() {
 }
 
 void GpuEngine::run_batch(long long first, long long count, SampleResult* results,
-                          SampleDraws* draws) {
+                          SampleDraws* draws,
+                          std::array<long long, kSampleOutcomeCount>* outcome_counts) {
   if (count <= 0)
     return;
   Impl& s = *impl_;

@@ -44,6 +44,8 @@ TEST_CASE("GPU campaign backend reproduces the CPU backend on the default campai
       request.samples, mismatches, differences[differences.size() / 2], differences.back(),
       cpu.summary.counts[0], gpu.summary.counts[0]);
   CHECK(mismatches <= request.samples / 200);
+  // The GPU summary is reduced on the device: it must equal the counts of the copied results.
+  CHECK(gpu.summary.counts == summarize_outcomes(gpu.outputs.results).counts);
   CHECK(differences[differences.size() / 2] < 1e-6);
 }
 

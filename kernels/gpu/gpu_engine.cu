@@ -86,6 +86,12 @@ void GpuEngine::run_batch(long long first, long long count, SampleResult* result
   }
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   EGLIDER_CUDA_CHECK(cudaDeviceSynchronize());
+  for (int k = 0; k < kSampleOutcomeCount; ++k) {
+    (*outcome_counts)[k] += thrust::count_if(thrust::device, s.results.get(),
+                                             s.results.get() + count,
+                                             HasOutcome{static_cast<SampleOutcome>(k)});
+  }
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
   EGLIDER_CUDA_CHECK(
       cudaMemcpy(results, s.results.get(), count * sizeof(SampleResult), cudaMemcpyDeviceToHost));
   EGLIDER_CUDA_CHECK(

@@ -60,6 +60,12 @@ void add_run_command(CLI::App& app, RunOptions& o) {
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--texture", o.texture, "GPU field sampling: precise or hardware-linear")
       ->check(CLI::IsMember({"precise", "hardware-linear"}));
+  cmd->add_option("--trajectories", o.trajectories,
+                  "Store decimated trajectories of the first K samples")
+      ->check(CLI::Range(0LL, 100000LL));
+  cmd->add_option("--trajectory-every", o.trajectory_every,
+                  "With --trajectories: keep every k-th accepted step (default 10)")
+      ->check(CLI::Range(1LL, 1000000000LL));
   cmd->add_flag("--json", o.json, "Print the summary as one JSON object");
   cmd->add_flag("--quiet", o.quiet, "No progress output");
 }
@@ -75,6 +81,8 @@ int run_run_command(const RunOptions& o) {
   request.threads = o.threads;
   request.texture_mode =
       o.texture == "hardware-linear" ? TextureMode::kHardwareLinear : TextureMode::kPrecise;
+  request.trajectory_samples = o.trajectories;
+  request.trajectory_every = o.trajectory_every;
   settings.campaign.samples = request.samples;
   settings.campaign.seed = request.seed;
   const std::string output = o.out.empty() ? settings.campaign.name + "-results.h5" : o.out;
@@ -83,7 +91,8 @@ int run_run_command(const RunOptions& o) {
   const CampaignRun run =
       run_campaign(settings, request, [&](long long done) { reporter.update(done); });
   reporter.finish();
-  write_results_file(output, settings, run.field.get(), run.outputs, run.summary, run.info);
+  write_results_file(output, settings, run.field.get(), run.outputs, run.summary, run.info,
+                     run.trajectories);
 
   if (o.json) {
     std::cout << summary_json(run, output).dump(2) << '\n';

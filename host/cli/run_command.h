@@ -13,6 +13,8 @@ struct RunOptions {
   std::string out;
   int threads = 0;
   std::string texture = "precise";
+  long long trajectories = 0;
+  long long trajectory_every = 10;
   bool json = false;
   bool quiet = false;
 };

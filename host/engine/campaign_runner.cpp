@@ -72,6 +72,10 @@ CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& req
   run.info.runtime_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.info.seed = request.seed;
+  if (request.trajectory_samples > 0) {
+    run.trajectories = record_trajectories(engine, field, run.outputs, request.trajectory_samples,
+                                           request.trajectory_every);
+  }
   return run;
 }
 

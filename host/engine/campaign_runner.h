@@ -8,6 +8,7 @@
 #include "host/engine/outcome_statistics.h"
 #include "host/engine/results_file.h"
 #include "host/engine/sample_batch.h"
+#include "host/engine/sample_trajectories.h"
 #include "kernels/gpu/gpu_field.h"
 
 namespace eglider {
@@ -19,6 +20,8 @@ struct RunRequest {
   int threads = 0;  // CPU backend; 0: all cores
   long long batch_size = 1 << 20;
   TextureMode texture_mode = TextureMode::kPrecise;
+  long long trajectory_samples = 0;  // record the first K samples' trajectories
+  long long trajectory_every = 10;   // every k-th accepted step
 };
 
 struct CampaignRun {
@@ -26,6 +29,7 @@ struct CampaignRun {
   OutcomeSummary summary;
   RunInfo info;
   std::shared_ptr<const FieldData> field;
+  std::vector<SampleTrajectory> trajectories;
 };
 
 // True when this build has the CUDA backend and a device is present; `name` gets its name.

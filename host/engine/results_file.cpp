@@ -92,8 +92,30 @@ void write_parameters(hid_t samples, const SampleOutputs& o) {
   }
 }
 
+void write_trajectories(hid_t file, const std::vector<SampleTrajectory>& trajectories) {
+  if (trajectories.empty())
+    return;
+  h5::Handle group = h5::create_group(file, "trajectories");
+  h5::write_string_attribute(group, "note",
+                             "first samples, re-propagated on the CPU from their applied draws");
+  for (const SampleTrajectory& t : trajectories) {
+    std::vector<double> rows(7 * t.t_s.size());
+    for (size_t k = 0; k < t.t_s.size(); ++k) {
+      rows[7 * k] = t.t_s[k];
+      for (int c = 0; c < 6; ++c)
+        rows[7 * k + 1 + c] = t.states[k].y[c];
+    }
+    h5::Handle d = h5::write_double_dataset(group, "sample_" + std::to_string(t.sample_index),
+                                            {t.t_s.size(), 7}, rows.data());
+    h5::write_string_attribute(d, "columns", "t,x,y,z,vx,vy,vz");
+    h5::write_string_attribute(d, "units", "s,m,m,m,m s-1,m s-1,m s-1");
+    h5::write_string_attribute(d, "frame", "RIC");
+  }
+}
+
 void write_file(const std::string& path, const CampaignSettings& settings, const FieldData* field,
-                const SampleOutputs& o, const OutcomeSummary& summary, const RunInfo& run) {
+                const SampleOutputs& o, const OutcomeSummary& summary, const RunInfo& run,
+                const std::vector<SampleTrajectory>& trajectories) {
   h5::Handle file = h5::create_file(path);
   h5::write_string_attribute(file, "format", kResultsFormat);
   h5::write_double_attribute(file, "format_version", kResultsFormatVersion);
@@ -148,16 +170,18 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
   h5::write_double_vector_attribute(summary_group, "hold_probability_ci95",
                                     {summary.hold_probability.low, summary.hold_probability.high});
   h5::write_double_attribute(summary_group, "runtime_s", run.runtime_s);
+  write_trajectories(file, trajectories);
 }
 
 }  // namespace
 
 void write_results_file(const std::string& path, const CampaignSettings& settings,
                         const FieldData* field, const SampleOutputs& outputs,
-                        const OutcomeSummary& summary, const RunInfo& run) {
+                        const OutcomeSummary& summary, const RunInfo& run,
+                        const std::vector<SampleTrajectory>& trajectories) {
   const std::string partial = path + ".partial";
   try {
-    write_file(partial, settings, field, outputs, summary, run);
+    write_file(partial, settings, field, outputs, summary, run, trajectories);
   } catch (...) {
     std::remove(partial.c_str());
     throw;

@@ -8,6 +8,7 @@
 #include "host/campaign/campaign_settings.h"
 #include "host/engine/outcome_statistics.h"
 #include "host/engine/sample_batch.h"
+#include "host/engine/sample_trajectories.h"
 
 namespace eglider {
 
@@ -22,6 +23,7 @@ struct RunInfo {
 // file. `field` is null for analytic fields.
 void write_results_file(const std::string& path, const CampaignSettings& settings,
                         const FieldData* field, const SampleOutputs& outputs,
-                        const OutcomeSummary& summary, const RunInfo& run);
+                        const OutcomeSummary& summary, const RunInfo& run,
+                        const std::vector<SampleTrajectory>& trajectories = {});
 
 }  // namespace eglider

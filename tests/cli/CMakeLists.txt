@@ -106,3 +106,7 @@ eglider_cli_case(run_bad_campaign CODE 2
                  ARGS run ${EGLIDER_CLI_DATA}/unknown_key.toml --out ${EGLIDER_CLI_OUT}/bad.h5
                  STDERR "spacecraft.chrage" NO_FILE ${EGLIDER_CLI_OUT}/bad.h5)
 eglider_cli_case(run_bad_backend CODE 2 ARGS run --backend tpu)
+eglider_cli_case(run_with_trajectories CODE 0
+                 ARGS run tests/cli/data/pic_like.toml --backend cpu --samples 20 --trajectories 2
+                      --quiet --out ${EGLIDER_CLI_OUT}/trajectories.h5
+                 STDOUT "results +.*trajectories.h5" FILE ${EGLIDER_CLI_OUT}/trajectories.h5)

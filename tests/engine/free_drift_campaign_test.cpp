@@ -74,6 +74,29 @@ TEST_CASE("Free drift: hold probability matches the chi-3 closed form", "[engine
   CHECK(run.summary.hold_probability.high > expected);
 }
 
+TEST_CASE("Stored trajectories follow the samples they belong to", "[engine]") {
+  const CampaignSettings settings = parse_campaign_toml(kFreeDrift, "free-drift.toml");
+  RunRequest request;
+  request.backend = BackendChoice::kCpu;
+  request.samples = 50;
+  request.trajectory_samples = 3;
+  request.trajectory_every = 2;
+  const CampaignRun run = run_campaign(settings, request, nullptr);
+  REQUIRE(run.trajectories.size() == 3);
+  for (const SampleTrajectory& t : run.trajectories) {
+    const SampleResult& result = run.outputs.results[t.sample_index];
+    // Same code, same draws on the CPU: the last point is the sample's final state exactly.
+    CHECK(t.t_s.back() == result.t_final_s);
+    CHECK(t.states.back().y[0] == result.final_position_m.x);
+    // Free drift from the hold centre: every point lies on the line r0 + v t (RK4 is exact for
+    // uniform motion up to rounding). 10 RK4 steps, every 2nd kept, plus the last: t = 0..1000.
+    CHECK(t.t_s.size() == 6);
+    const double* v = run.outputs.draws[t.sample_index].value[1];
+    for (size_t k = 0; k < t.t_s.size(); ++k)
+      CHECK(t.states[k].y[1] == Approx(v[1] * t.t_s[k]).margin(1e-12));
+  }
+}
+
 TEST_CASE("Results are bit-identical across thread counts and sample splits", "[engine]") {
   const CampaignSettings settings = parse_campaign_toml(kFreeDrift, "free-drift.toml");
   const EngineSettings engine = make_engine_settings(settings);

@@ -1,0 +1,25 @@
+#pragma once
+// Decimated trajectories of the first K samples, for plots and inspection. They are propagated
+// again on the CPU from the draws the campaign applied, so on a GPU run they agree with the GPU's
+// samples to the CPU-GPU tolerance of docs/results-format.md.
+#include <vector>
+
+#include "host/campaign/model_factory.h"
+#include "host/engine/sample_batch.h"
+#include "kernels/engine/engine_settings.h"
+
+namespace eglider {
+
+struct SampleTrajectory {
+  long long sample_index;
+  std::vector<double> t_s;
+  std::vector<TranslationalState> states;
+};
+
+// Every `every`-th accepted step from t = 0, and always the last state.
+std::vector<SampleTrajectory> record_trajectories(const EngineSettings& settings,
+                                                  const CampaignField& field,
+                                                  const SampleOutputs& outputs, long long count,
+                                                  long long every);
+
+}  // namespace eglider

@@ -1,13 +1,11 @@
 #include "fields/formats/native_field_file.h"
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <ctime>
 
 #include <fmt/format.h>
 
 #include "build_info.h"
+#include "host/common/atomic_file.h"
 #include "host/common/errors.h"
 #include "host/io/hdf5.h"
 
@@ -16,13 +14,6 @@ namespace {
 
 constexpr const char* kAxisScales[3] = {"x_m", "y_m", "z_m"};
 constexpr const char* kComponents[4] = {"E_x", "E_y", "E_z", "phi"};
-
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
 
 long long axis_length(hid_t file, int axis) {
   const std::string name = kAxisScales[axis];
@@ -124,7 +115,7 @@ void write_native(const FieldData& field, const std::string& path) {
   h5::write_double_attribute(file, "format_version", kNativeFieldFormatVersion);
   h5::write_string_attribute(file, "eglider_version", build_info::kVersion);
   h5::write_string_attribute(file, "git_sha", build_info::kGitSha);
-  h5::write_string_attribute(file, "created_utc", utc_now());
+  h5::write_string_attribute(file, "created_utc", utc_timestamp());
   h5::write_double_attribute(file, "synthetic", field.metadata.synthetic ? 1.0 : 0.0);
   h5::write_string_attribute(file, "source", field.metadata.source);
   h5::write_string_attribute(file, "provenance", field.metadata.provenance);
@@ -212,17 +203,7 @@ FieldData read_native_field(const std::string& path) {
 }
 
 void write_native_field(const FieldData& field, const std::string& path) {
-  const std::string partial = path + ".partial";
-  try {
-    write_native(field, partial);
-  } catch (...) {
-    std::remove(partial.c_str());
-    throw;
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    std::remove(partial.c_str());
-    throw InputError("cannot write '" + path + "'");
-  }
+  write_via_partial(path, [&](const std::string& partial) { write_native(field, partial); });
 }
 
 }  // namespace eglider

@@ -1,8 +1,10 @@
 #include "host/common/atomic_file.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 #include "host/common/errors.h"
@@ -32,6 +34,28 @@ void AtomicFile::commit() {
     throw std::runtime_error("failed writing '" + path_ + "': " + std::strerror(errno));
   }
   committed_ = true;
+}
+
+void write_via_partial(const std::string& path,
+                       const std::function<void(const std::string& partial_path)>& write) {
+  const std::string partial = path + ".partial";
+  try {
+    write(partial);
+  } catch (...) {
+    std::remove(partial.c_str());
+    throw;
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    std::remove(partial.c_str());
+    throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+}
+
+std::string utc_timestamp() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
 }
 
 }  // namespace eglider

@@ -2,6 +2,7 @@
 // Writes a file through a temporary sibling renamed into place on commit(), so an interrupted or
 // failed run never leaves a file that looks complete.
 #include <fstream>
+#include <functional>
 #include <string>
 
 namespace eglider {
@@ -24,5 +25,14 @@ class AtomicFile {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+// For writers that need a path rather than a stream (HDF5): `write` fills `path`.partial, which
+// is renamed to `path` on success and removed on any failure. The rename failing is an
+// InputError naming `path`.
+void write_via_partial(const std::string& path,
+                       const std::function<void(const std::string& partial_path)>& write);
+
+// Now, as ISO 8601 UTC ("2026-12-13T21:58:29Z"), for the created_utc attribute of outputs.
+std::string utc_timestamp();
 
 }  // namespace eglider

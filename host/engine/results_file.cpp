@@ -1,14 +1,12 @@
 #include "host/engine/results_file.h"
 
-#include <chrono>
-#include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <sstream>
 
 #include "build_info.h"
 #include "host/campaign/campaign_loader.h"
 #include "host/campaign/dispersion_targets.h"
+#include "host/common/atomic_file.h"
 #include "host/common/errors.h"
 #include "host/io/hdf5.h"
 #include "host/propagation/field_description.h"
@@ -18,13 +16,6 @@ namespace {
 
 constexpr const char* kResultsFormat = "eglider-results";
 constexpr int kResultsFormatVersion = 1;
-
-std::string utc_now() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return text;
-}
 
 std::string file_text(const std::string& path) {
   std::ifstream in(path);
@@ -121,7 +112,7 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
   h5::write_double_attribute(file, "format_version", kResultsFormatVersion);
   h5::write_string_attribute(file, "eglider_version", build_info::kVersion);
   h5::write_string_attribute(file, "git_sha", build_info::kGitSha);
-  h5::write_string_attribute(file, "created_utc", utc_now());
+  h5::write_string_attribute(file, "created_utc", utc_timestamp());
   h5::write_string_attribute(file, "seed", std::to_string(run.seed));
   h5::write_string_attribute(file, "backend", run.backend);
   h5::write_string_attribute(file, "device", run.device);
@@ -179,17 +170,9 @@ void write_results_file(const std::string& path, const CampaignSettings& setting
                         const FieldData* field, const SampleOutputs& outputs,
                         const OutcomeSummary& summary, const RunInfo& run,
                         const std::vector<SampleTrajectory>& trajectories) {
-  const std::string partial = path + ".partial";
-  try {
+  write_via_partial(path, [&](const std::string& partial) {
     write_file(partial, settings, field, outputs, summary, run, trajectories);
-  } catch (...) {
-    std::remove(partial.c_str());
-    throw;
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    std::remove(partial.c_str());
-    throw InputError("cannot write results file '" + path + "'");
-  }
+  });
 }
 
 }  // namespace eglider

@@ -4,10 +4,10 @@
 
 #include <fmt/format.h>
 
-#include "build_info.h"
 #include "host/common/atomic_file.h"
 #include "host/common/errors.h"
 #include "host/io/hdf5.h"
+#include "host/io/output_header.h"
 
 namespace eglider {
 namespace {
@@ -111,11 +111,7 @@ FieldData read_native(const std::string& path) {
 void write_native(const FieldData& field, const std::string& path) {
   const GridGeometry& g = field.geometry;
   h5::Handle file = h5::create_file(path);
-  h5::write_string_attribute(file, "format", kNativeFieldFormat);
-  h5::write_double_attribute(file, "format_version", kNativeFieldFormatVersion);
-  h5::write_string_attribute(file, "eglider_version", build_info::kVersion);
-  h5::write_string_attribute(file, "git_sha", build_info::kGitSha);
-  h5::write_string_attribute(file, "created_utc", utc_timestamp());
+  write_output_header(file, kNativeFieldFormat, kNativeFieldFormatVersion);
   h5::write_double_attribute(file, "synthetic", field.metadata.synthetic ? 1.0 : 0.0);
   h5::write_string_attribute(file, "source", field.metadata.source);
   h5::write_string_attribute(file, "provenance", field.metadata.provenance);

@@ -3,12 +3,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "build_info.h"
 #include "host/campaign/campaign_loader.h"
 #include "host/campaign/dispersion_targets.h"
 #include "host/common/atomic_file.h"
 #include "host/common/errors.h"
 #include "host/io/hdf5.h"
+#include "host/io/output_header.h"
 #include "host/propagation/field_description.h"
 
 namespace eglider {
@@ -108,11 +108,7 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
                 const SampleOutputs& o, const OutcomeSummary& summary, const RunInfo& run,
                 const std::vector<SampleTrajectory>& trajectories) {
   h5::Handle file = h5::create_file(path);
-  h5::write_string_attribute(file, "format", kResultsFormat);
-  h5::write_double_attribute(file, "format_version", kResultsFormatVersion);
-  h5::write_string_attribute(file, "eglider_version", build_info::kVersion);
-  h5::write_string_attribute(file, "git_sha", build_info::kGitSha);
-  h5::write_string_attribute(file, "created_utc", utc_timestamp());
+  write_output_header(file, kResultsFormat, kResultsFormatVersion);
   h5::write_string_attribute(file, "seed", std::to_string(run.seed));
   h5::write_string_attribute(file, "backend", run.backend);
   h5::write_string_attribute(file, "device", run.device);

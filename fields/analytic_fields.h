@@ -12,11 +12,17 @@ struct FieldSample {
   bool inside_domain;
 };
 
+struct FieldGradientSample {
+  FieldSample value;
+  Mat3 grad_e_V_m2;  // G_e[i][j] = d E_i / d x_j, symmetrised (E = -grad phi is curl-free)
+};
+
 // Analytic fields fill all space: their domain never ends.
 constexpr double kUnboundedDomain_m = 1e300;
 
 struct NoField {
   EGLIDER_HD FieldSample sample(Vec3) const { return {{0.0, 0.0, 0.0}, 0.0, true}; }
+  EGLIDER_HD FieldGradientSample sample_with_gradient(Vec3 r) const { return {sample(r), {}}; }
   EGLIDER_HD double domain_distance_m(Vec3) const { return kUnboundedDomain_m; }
 };
 
@@ -24,6 +30,7 @@ struct NoField {
 struct UniformField {
   Vec3 e_field_V_m;
   EGLIDER_HD FieldSample sample(Vec3 r) const { return {e_field_V_m, -dot(e_field_V_m, r), true}; }
+  EGLIDER_HD FieldGradientSample sample_with_gradient(Vec3 r) const { return {sample(r), {}}; }
   EGLIDER_HD double domain_distance_m(Vec3) const { return kUnboundedDomain_m; }
 };
 

@@ -36,11 +36,6 @@ EGLIDER_HD GridCell locate_cell(const GridGeometry& g, Vec3 r_ric_m) {
   return {index[0], index[1], index[2], frac[0], frac[1], frac[2], inside};
 }
 
-struct FieldGradientSample {
-  FieldSample value;
-  Mat3 grad_e_V_m2;  // G_e[i][j] = d E_i / d x_j, symmetrised (E = -grad phi is curl-free)
-};
-
 // A field scale factor multiplies E, phi and grad E alike.
 EGLIDER_HD FieldSample scaled_sample(FieldSample s, double scale) {
   s.e_field_V_m = scale * s.e_field_V_m;

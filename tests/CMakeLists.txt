@@ -31,6 +31,10 @@ file(GLOB EGLIDER_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 eglider_add_catch_test(engine_tests SOURCES ${EGLIDER_ENGINE_TEST_SOURCES}
                        LIBRARIES eglider_host)
 
+file(GLOB EGLIDER_ANALYSIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+eglider_add_catch_test(analysis_tests SOURCES ${EGLIDER_ANALYSIS_TEST_SOURCES}
+                       LIBRARIES eglider_host)
+
 add_subdirectory(cli)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)

@@ -1,0 +1,63 @@
+#include "analysis/analysis_model.h"
+
+#include <fmt/format.h>
+
+#include "host/common/errors.h"
+#include "kernels/physics/potential.h"
+
+namespace eglider {
+
+AnalysisModel make_analysis_model(const CampaignSettings& settings) {
+  if (settings.orbit.eccentricity != 0.0)
+    throw InputError(fmt::format(
+        "{}: orbit.eccentricity = {}: the equilibrium analyses need a circular orbit (the "
+        "effective potential U exists only in the autonomous Clohessy-Wiltshire frame); set "
+        "orbit.eccentricity = 0",
+        settings.source_path, settings.orbit.eccentricity));
+  AnalysisModel model{make_dynamics_model(settings), make_campaign_field(settings),
+                      settings.body.radius_m};
+  // With e = 0 the full model's frame terms are the CW terms; U is written for CW.
+  model.dynamics.frame.kind = FrameModelKind::kClohessyWiltshire;
+  return model;
+}
+
+DynamicsModel with_charge_to_mass(DynamicsModel model, double charge_to_mass_C_kg) {
+  model.charge_to_mass_C_kg = charge_to_mass_C_kg;
+  return model;
+}
+
+PotentialPoint evaluate_potential(const AnalysisModel& model, double charge_to_mass_C_kg,
+                                  Vec3 r_m) {
+  const DynamicsModel dynamics = with_charge_to_mass(model.dynamics, charge_to_mass_C_kg);
+  return std::visit(
+      [&](const auto& field) {
+        const FieldSample sample = field.sample(r_m);
+        return PotentialPoint{effective_potential_m2_s2(dynamics, field, r_m),
+                              potential_gradient_m_s2(dynamics, field, r_m),
+                              potential_hessian_s2(dynamics, field, r_m),
+                              sample.e_field_V_m,
+                              sample.potential_V,
+                              sample.inside_domain};
+      },
+      model.field.sampler);
+}
+
+std::array<double, 6> default_analysis_region_m(const AnalysisModel& model) {
+  const auto* grid = std::get_if<GridField>(&model.field.sampler);
+  if (!grid)
+    return {-300.0, 300.0, -300.0, 300.0, -300.0, 300.0};
+  const GridGeometry& g = grid->geometry;
+  const Vec3 low = g.grid_origin_m - g.body_center_grid_m;
+  const double h[3] = {g.spacing_m.x, g.spacing_m.y, g.spacing_m.z};
+  const double lo[3] = {low.x, low.y, low.z};
+  const bool mirrored[3] = {false, mirrors_y(g.symmetry), mirrors_z(g.symmetry)};
+  std::array<double, 6> region{};
+  for (int a = 0; a < 3; ++a) {
+    const double high = lo[a] + h[a] * (g.nodes[a] - 1);
+    region[2 * a] = mirrored[a] ? -high : lo[a];
+    region[2 * a + 1] = high;
+  }
+  return region;
+}
+
+}  // namespace eglider

@@ -1,0 +1,42 @@
+#pragma once
+// The model every deterministic analysis evaluates: the campaign's CW dynamics and field, with the
+// charge-to-mass ratio set per analysis. U, grad U and the Hessian come from the physics core
+// (kernels/physics/potential.h), the same functions the propagators' right-hand side uses.
+#include <array>
+#include <string>
+
+#include "host/campaign/campaign_settings.h"
+#include "host/campaign/model_factory.h"
+#include "kernels/physics/dynamics.h"
+
+namespace eglider {
+
+struct AnalysisModel {
+  DynamicsModel dynamics;  // charge_to_mass_C_kg is the campaign's; analyses override it
+  CampaignField field;
+  double body_radius_m;
+};
+
+// Refuses (InputError) an eccentric orbit: U exists only in the autonomous CW frame. The full
+// model with e = 0 is the CW model and is accepted.
+AnalysisModel make_analysis_model(const CampaignSettings& settings);
+
+struct PotentialPoint {
+  double potential_m2_s2;  // U (study eq. 37), convention C = |v|^2 + 2U
+  Vec3 gradient_m_s2;      // grad U
+  Mat3 hessian_s2;         // grad grad U
+  Vec3 e_field_V_m;
+  double potential_V;
+  bool inside_field_domain;
+};
+
+PotentialPoint evaluate_potential(const AnalysisModel& model, double charge_to_mass_C_kg, Vec3 r_m);
+
+// The campaign model with another charge-to-mass ratio.
+DynamicsModel with_charge_to_mass(DynamicsModel model, double charge_to_mass_C_kg);
+
+// Where the field is defined: the grid's RIC box for a gridded field, or the 300 m box around the
+// body (x, y, z in [-300, 300] m) without one. {x0, x1, y0, y1, z0, z1}.
+std::array<double, 6> default_analysis_region_m(const AnalysisModel& model);
+
+}  // namespace eglider

@@ -1,0 +1,38 @@
+#pragma once
+// Every equilibrium (grad U = 0) of the CW problem in a box: dense seeding, Newton steps with the
+// Hessian, de-duplication, points inside the body discarded; each one classified in 3-D
+// (analysis/stability.h) and by the study's 1-D test along x (eq. 45-46).
+#include <array>
+#include <vector>
+
+#include "analysis/analysis_model.h"
+#include "analysis/stability.h"
+
+namespace eglider {
+
+struct EquilibriumSearchSettings {
+  std::array<double, 6> region_m;  // x0, x1, y0, y1, z0, z1 (RIC)
+  int seeds_per_axis = 24;         // seeds on a regular lattice, plus the region's axis lines
+  double merge_distance_m = 1e-3;  // roots closer than this are one equilibrium
+  // Converged when |grad U| <= this fraction of the largest single acceleration term there.
+  double gradient_tolerance = 1e-10;
+  int threads = 0;  // 0: all hardware threads
+};
+
+struct Equilibrium {
+  Vec3 position_m;
+  double altitude_m;  // above the body's sphere
+  double charge_to_mass_C_kg;
+  double potential_m2_s2;  // U
+  Vec3 gradient_m_s2;      // the residual grad U
+  Mat3 hessian_s2;
+  StabilityResult stability;
+  bool stable_1d;  // d2U/dx2 > 0 (the study's criterion)
+  bool collinear;  // on the sub-solar line y = z = 0
+};
+
+// Sorted by x, then y, then z. Deterministic for any thread count.
+std::vector<Equilibrium> find_equilibria(const AnalysisModel& model, double charge_to_mass_C_kg,
+                                         const EquilibriumSearchSettings& settings);
+
+}  // namespace eglider

@@ -110,3 +110,9 @@ eglider_cli_case(run_with_trajectories CODE 0
                  ARGS run tests/cli/data/pic_like.toml --backend cpu --samples 20 --trajectories 2
                       --quiet --out ${EGLIDER_CLI_OUT}/trajectories.h5
                  STDOUT "results +.*trajectories.h5" FILE ${EGLIDER_CLI_OUT}/trajectories.h5)
+
+# Each command's cases live in a file of their own.
+file(GLOB EGLIDER_CLI_CASE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.cmake)
+foreach(case_file ${EGLIDER_CLI_CASE_FILES})
+  include(${case_file})
+endforeach()

@@ -58,6 +58,7 @@ target_compile_features(eglider_core INTERFACE cxx_std_17)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(kernels/gpu)
 endif()
+add_subdirectory(analysis/report/plot)
 add_subdirectory(host)
 
 enable_testing()

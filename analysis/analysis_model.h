@@ -20,6 +20,8 @@ struct AnalysisModel {
 // Refuses (InputError) an eccentric orbit: U exists only in the autonomous CW frame. The full
 // model with e = 0 is the CW model and is accepted.
 AnalysisModel make_analysis_model(const CampaignSettings& settings);
+// The same, over a field already made for the campaign (no second load or generation).
+AnalysisModel make_analysis_model(const CampaignSettings& settings, const CampaignField& field);
 
 struct PotentialPoint {
   double potential_m2_s2;  // U (study eq. 37), convention C = |v|^2 + 2U

@@ -1,7 +1,8 @@
 #pragma once
 // Every equilibrium (grad U = 0) of the CW problem in a box: dense seeding, Newton steps with the
-// Hessian, de-duplication, points inside the body discarded; each one classified in 3-D
-// (analysis/stability.h) and by the study's 1-D test along x (eq. 45-46).
+// Hessian, de-duplication, points inside the body (and outside a gridded field's domain)
+// discarded; each one classified in 3-D (analysis/stability.h) and by the study's 1-D test along
+// x (eq. 45-46). docs/analysis.md describes the search.
 #include <array>
 #include <vector>
 
@@ -12,7 +13,11 @@ namespace eglider {
 
 struct EquilibriumSearchSettings {
   std::array<double, 6> region_m;  // x0, x1, y0, y1, z0, z1 (RIC)
-  int seeds_per_axis = 24;         // seeds on a regular lattice, plus the region's axis lines
+  int seeds_per_axis = 24;         // seeds at the cell centres of a regular lattice
+  // Seeds along the sub-solar line y = z = 0 (where the study's equilibria lie): this spacing,
+  // or finer so that the line carries at least 400 seeds (and at most 20000).
+  double axis_seed_spacing_m = 0.5;
+  int max_iterations = 60;         // Newton steps per seed; seeds that do not converge are dropped
   double merge_distance_m = 1e-3;  // roots closer than this are one equilibrium
   // Converged when |grad U| <= this fraction of the largest single acceleration term there.
   double gradient_tolerance = 1e-10;

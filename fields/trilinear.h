@@ -18,6 +18,9 @@ struct GridCell {
   bool inside;
 };
 
+// A point this close to a face (in cells) is on it: (112 m + 56 m) / 1.4 m rounds to 120 + 1e-14.
+constexpr double kGridFaceTolerance = 1e-9;
+
 // Locates the cell of a mirrored RIC point; points on the upper faces use the last cell with f = 1.
 EGLIDER_HD GridCell locate_cell(const GridGeometry& g, Vec3 r_ric_m) {
   const Vec3 u = node_coordinates(g, r_ric_m);
@@ -27,11 +30,12 @@ EGLIDER_HD GridCell locate_cell(const GridGeometry& g, Vec3 r_ric_m) {
   bool inside = true;
   for (int a = 0; a < 3; ++a) {
     const double upper = g.nodes[a] - 1;
-    inside = inside && c[a] >= 0.0 && c[a] <= upper;
+    inside = inside && c[a] >= -kGridFaceTolerance && c[a] <= upper + kGridFaceTolerance;
     double cell = std::floor(c[a]);
     cell = cell < 0.0 ? 0.0 : (cell > upper - 1.0 ? upper - 1.0 : cell);
     index[a] = static_cast<int>(cell);
-    frac[a] = c[a] - cell;
+    const double f = c[a] - cell;
+    frac[a] = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
   }
   return {index[0], index[1], index[2], frac[0], frac[1], frac[2], inside};
 }

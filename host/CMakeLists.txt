@@ -23,6 +23,7 @@ target_include_directories(eglider_host PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/gener
 target_link_libraries(eglider_host PUBLIC eglider_core tomlplusplus::tomlplusplus CLI11::CLI11
                       nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen hdf5::hdf5
                       hdf5::hdf5_hl)
+target_link_libraries(eglider_host PUBLIC eglider_plot)
 target_compile_options(eglider_host PRIVATE -Wall -Wextra -Wpedantic)
 if(EGLIDER_WITH_CUDA)
   target_link_libraries(eglider_host PUBLIC eglider_gpu)

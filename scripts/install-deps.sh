@@ -13,6 +13,7 @@ packages=(
   libcli11-dev
   nlohmann-json3-dev
   libfmt-dev
+  zlib1g-dev libxml2-utils
 )
 
 missing=()

@@ -35,6 +35,11 @@ file(GLOB EGLIDER_ANALYSIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 eglider_add_catch_test(analysis_tests SOURCES ${EGLIDER_ANALYSIS_TEST_SOURCES}
                        LIBRARIES eglider_host)
 
+# The SVG plotting module alone; zlib to inflate the PNGs it writes.
+file(GLOB EGLIDER_REPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+eglider_add_catch_test(report_tests SOURCES ${EGLIDER_REPORT_TEST_SOURCES}
+                       LIBRARIES eglider_plot ZLIB::ZLIB)
+
 add_subdirectory(cli)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)

@@ -41,6 +41,11 @@ inline constexpr ChoiceTable<SyntheticGridChoice, 2> kSyntheticGridChoices{
 inline constexpr ChoiceTable<IntegratorChoice, 2> kIntegratorChoices{
     {{"rk4", IntegratorChoice::kRk4}, {"dopri5", IntegratorChoice::kDopri5}}};
 
+inline constexpr ChoiceTable<CampaignKind, 2> kCampaignKindChoices{
+    {{"dispersion", CampaignKind::kDispersion}, {"basin", CampaignKind::kBasin}}};
+inline constexpr ChoiceTable<BasinPlane, 3> kBasinPlaneChoices{
+    {{"xy", BasinPlane::kXy}, {"xz", BasinPlane::kXz}, {"yz", BasinPlane::kYz}}};
+
 template <class Enum, std::size_t N>
 std::vector<std::string_view> choice_names(const ChoiceTable<Enum, N>& table) {
   std::vector<std::string_view> names;

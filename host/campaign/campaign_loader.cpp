@@ -23,11 +23,14 @@ constexpr long long kMaxSamples = 10'000'000'000LL;
 constexpr double kCoefficientSumTolerance = 1e-9;
 
 const std::vector<KeySpec> kSectionKeys{
-    {"campaign", ""}, {"body", ""},    {"orbit", ""},       {"spacecraft", ""}, {"sun", ""},
-    {"field", ""},    {"initial", ""}, {"propagation", ""}, {"hold", ""},       {"dispersion", ""},
+    {"campaign", ""}, {"body", ""},       {"orbit", ""},   {"spacecraft", ""},
+    {"sun", ""},      {"field", ""},      {"initial", ""}, {"propagation", ""},
+    {"hold", ""},     {"dispersion", ""}, {"basin", ""},
 };
 const std::vector<KeySpec> kCampaignKeys{
     {"name", "campaign name"},
+    {"description", "free text: what the campaign studies, how its point was chosen"},
+    {"kind", "dispersion or basin"},
     {"samples", "number of Monte Carlo samples"},
     {"seed", "random seed"},
     {"backend", "auto, gpu or cpu"},
@@ -93,8 +96,17 @@ const std::vector<KeySpec> kHoldKeys{
     {"radius", "hold-sphere radius, m"},
 };
 
+const std::vector<KeySpec> kBasinKeys{
+    {"plane", "xy, xz or yz"},
+    {"center", "map centre [x, y, z] in RIC, m (default: hold.center)"},
+    {"half_width", "[a, b] half widths along the plane's two axes, m"},
+    {"resolution", "[na, nb] pixels along the plane's two axes"},
+    {"capture_radius", "distance to another equilibrium that counts as captured, m"},
+};
+constexpr int kMaxBasinPixelsPerAxis = 8192;
+
 struct SectionReaders {
-  TomlTableReader campaign, body, orbit, spacecraft, sun, field, initial, propagation, hold;
+  TomlTableReader campaign, body, orbit, spacecraft, sun, field, initial, propagation, hold, basin;
   const toml::array* dispersions;
 };
 
@@ -117,6 +129,7 @@ SectionReaders open_sections(const toml::table& root_table, const std::string& s
                         section_reader(root, "initial", kInitialKeys),
                         section_reader(root, "propagation", kPropagationKeys),
                         section_reader(root, "hold", kHoldKeys),
+                        section_reader(root, "basin", kBasinKeys),
                         root.array_of_tables("dispersion")};
 }
 
@@ -143,6 +156,13 @@ double norm(const std::array<double, 3>& v) {
 CampaignSection parse_campaign(const TomlTableReader& r) {
   CampaignSection c;
   c.name = r.string("name").value_or("unnamed");
+  c.description = r.string("description").value_or("");
+  c.kind = read_choice(r, "kind", kCampaignKindChoices, CampaignKind::kDispersion);
+  if (c.kind == CampaignKind::kBasin && r.has("samples")) {
+    r.fail("samples",
+           "not used with campaign.kind = \"basin\": the map runs one sample per pixel of "
+           "basin.resolution");
+  }
   c.samples = r.integer("samples").value_or(1000);
   r.check(c.samples >= 1 && c.samples <= kMaxSamples, "samples", static_cast<double>(c.samples),
           fmt::format("must be an integer from 1 to {}", kMaxSamples));
@@ -418,6 +438,55 @@ HoldSection parse_hold(const TomlTableReader& r, const InitialSection& initial) 
   return h;
 }
 
+// A pair of numbers [a, b] (integers when `integers`), each checked by `ok`.
+std::array<double, 2> read_pair(const TomlTableReader& r, std::string_view key, bool integers,
+                                bool (*ok)(double), std::string_view requirement) {
+  const toml::node* node = r.node(key);
+  if (!node)
+    r.fail_missing(key);
+  const toml::array* values = node->as_array();
+  if (!values || values->size() != 2)
+    r.fail(key, fmt::format("expected an array of 2 {}", requirement));
+  std::array<double, 2> out{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::optional<double> v = (*values)[i].value<double>();
+    const bool integral = !integers || (*values)[i].is_integer();
+    if (!v || !integral || !ok(*v))
+      r.fail(key, fmt::format("expected 2 {} (got {})", requirement, toml_value_text(*node)));
+    out[i] = *v;
+  }
+  return out;
+}
+
+std::optional<BasinSection> parse_basin(const TomlTableReader& r, const CampaignSection& campaign,
+                                        const HoldSection& hold) {
+  const bool basin = campaign.kind == CampaignKind::kBasin;
+  if (!basin) {
+    if (r.table_line() > 0)
+      r.fail("plane", "a [basin] table needs campaign.kind = \"basin\"");
+    return std::nullopt;
+  }
+  if (r.table_line() == 0) {
+    throw_campaign_error(r.source(), 0, "basin",
+                         "campaign.kind = \"basin\" needs a [basin] table (plane, half_width, "
+                         "resolution)");
+  }
+  BasinSection b;
+  b.plane = read_choice(r, "plane", kBasinPlaneChoices, BasinPlane::kXy);
+  b.center_m = r.vector3("center").value_or(hold.center_m);
+  b.half_width_m = read_pair(
+      r, "half_width", false, [](double v) { return std::isfinite(v) && v > 0.0; },
+      "half widths > 0, in m");
+  const std::array<double, 2> pixels = read_pair(
+      r, "resolution", true,
+      [](double v) { return v >= 2.0 && v <= static_cast<double>(kMaxBasinPixelsPerAxis); },
+      fmt::format("whole numbers of pixels from 2 to {}", kMaxBasinPixelsPerAxis));
+  b.resolution = {static_cast<int>(pixels[0]), static_cast<int>(pixels[1])};
+  b.capture_radius_m = r.number_or("capture_radius", hold.radius_m);
+  check_positive(r, "capture_radius", b.capture_radius_m, "m");
+  return b;
+}
+
 std::string single_line(std::string_view text) {
   std::string line(text);
   std::replace(line.begin(), line.end(), '\n', ' ');
@@ -462,6 +531,16 @@ CampaignSettings parse_campaign_toml(std::string_view text, const std::string& s
   settings.propagation = parse_propagation(sections.propagation, settings.body);
   settings.initial = parse_initial(sections.initial, settings.body, settings.propagation);
   settings.hold = parse_hold(sections.hold, settings.initial);
+  settings.basin = parse_basin(sections.basin, settings.campaign, settings.hold);
+  if (settings.basin) {
+    const auto& px = settings.basin->resolution;
+    settings.campaign.samples = static_cast<long long>(px[0]) * px[1];
+    if (sections.dispersions) {
+      throw_campaign_error(source_name, source_line(*sections.dispersions), "dispersion",
+                           "a basin map is deterministic: remove the [[dispersion]] tables or "
+                           "set campaign.kind = \"dispersion\"");
+    }
+  }
   settings.dispersions = parse_dispersions(sections.dispersions, settings, source_name);
   return settings;
 }

@@ -18,9 +18,13 @@ enum class FieldSourceChoice { kNone, kUniform, kFile, kSynthetic };
 enum class OutsidePolicyChoice { kZero, kError };
 enum class SyntheticGridChoice { kStudy, kFull };
 enum class IntegratorChoice { kRk4, kDopri5 };
+enum class CampaignKind { kDispersion, kBasin };
+enum class BasinPlane { kXy, kXz, kYz };
 
 struct CampaignSection {
   std::string name;
+  std::string description;  // free text carried into results and reports (how the point was chosen)
+  CampaignKind kind;
   long long samples;
   unsigned long long seed;
   BackendChoice backend;
@@ -98,6 +102,16 @@ struct HoldSection {
   double radius_m;
 };
 
+// kind = "basin": initial positions on a plane grid of pixel centres around `center_m`, every
+// one propagated with the [initial] velocity and classified (analysis/basin_map.h).
+struct BasinSection {
+  BasinPlane plane;
+  std::array<double, 3> center_m;      // default: hold.center
+  std::array<double, 2> half_width_m;  // along the plane's first and second axes
+  std::array<int, 2> resolution;       // pixels along the first and second axes
+  double capture_radius_m;             // "captured" near another equilibrium; default hold.radius
+};
+
 // A [[dispersion]] table as written; its values are applied by the campaign engine.
 struct DispersionSpec {
   std::string target;
@@ -123,6 +137,7 @@ struct CampaignSettings {
   InitialSection initial;
   PropagationSection propagation;
   HoldSection hold;
+  std::optional<BasinSection> basin;  // set exactly when campaign.kind is basin
   std::vector<DispersionSpec> dispersions;
 };
 

@@ -73,6 +73,8 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
   nlohmann::json json;
   json["source_path"] = s.source_path;
   json["campaign"] = {{"name", s.campaign.name},
+                      {"description", s.campaign.description},
+                      {"kind", choice_name(kCampaignKindChoices, s.campaign.kind)},
                       {"samples", s.campaign.samples},
                       {"seed", s.campaign.seed},
                       {"backend", choice_name(kBackendChoices, s.campaign.backend)}};
@@ -109,6 +111,14 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
                          {"escape_distance", p.escape_distance_m},
                          {"event_tolerance", p.event_tolerance_s}};
   json["hold"] = {{"center", s.hold.center_m}, {"radius", s.hold.radius_m}};
+  if (s.basin) {
+    const BasinSection& b = *s.basin;
+    json["basin"] = {{"plane", choice_name(kBasinPlaneChoices, b.plane)},
+                     {"center", b.center_m},
+                     {"half_width", b.half_width_m},
+                     {"resolution", b.resolution},
+                     {"capture_radius", b.capture_radius_m}};
+  }
   json["dispersion"] = nlohmann::json::array();
   for (const DispersionSpec& spec : s.dispersions)
     json["dispersion"].push_back(dispersion_to_json(spec));

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "host/campaign/basin_grid.h"
 #include "host/campaign/dispersion_targets.h"
 #include "host/campaign/semidefinite_cholesky.h"
 #include "host/campaign/toml_reader.h"
@@ -115,6 +116,8 @@ class EntryBuilder {
       case DistributionKind::kList:
         add_list(entry, plan, list_used);
         break;
+      case DistributionKind::kPlaneGrid:
+        throw std::logic_error("plane_grid entries come from [basin], not from [[dispersion]]");
     }
     if (entry.latin_hypercube &&
         (plan.sample_count < 1 || plan.sample_count > kMaxLatinHypercubeSamples)) {
@@ -205,6 +208,8 @@ DispersionPlan make_dispersion_plan(const CampaignSettings& settings, long long 
     plan.entries[plan.entry_count] = entry;
     ++plan.entry_count;
   }
+  if (settings.basin)  // the loader refuses dispersions in a basin campaign
+    plan.entries[plan.entry_count++] = basin_position_entry(make_basin_grid(*settings.basin));
   return plan;
 }
 

@@ -6,10 +6,13 @@
 
 #include "build_info.h"
 #include "host/cli/compare_command.h"
+#include "host/cli/equilibria_command.h"
 #include "host/cli/field_command.h"
+#include "host/cli/hover_command.h"
 #include "host/cli/propagate_command.h"
 #include "host/cli/run_command.h"
 #include "host/cli/validate_command.h"
+#include "host/cli/zvc_command.h"
 #include "host/common/errors.h"
 
 namespace eglider {
@@ -31,6 +34,12 @@ int run_cli(int argc, char** argv) {
   add_run_command(app, run);
   CompareOptions compare;
   add_compare_command(app, compare);
+  EquilibriaOptions equilibria;
+  add_equilibria_command(app, equilibria);
+  HoverOptions hover;
+  add_hover_command(app, hover);
+  ZvcOptions zvc;
+  add_zvc_command(app, zvc);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +58,12 @@ int run_cli(int argc, char** argv) {
       return run_run_command(run);
     if (app.got_subcommand("compare"))
       return run_compare_command(compare);
+    if (app.got_subcommand("equilibria"))
+      return run_equilibria_command(equilibria);
+    if (app.got_subcommand("hover"))
+      return run_hover_command(hover);
+    if (app.got_subcommand("zvc"))
+      return run_zvc_command(zvc);
   } catch (const InputError& e) {
     std::cerr << "eglider: error: " << e.what() << '\n';
     return kExitBadInput;

@@ -1,14 +1,17 @@
 #include "host/cli/run_command.h"
 
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "analysis/basin_map.h"
 #include "default_campaign.h"
 #include "host/campaign/campaign_loader.h"
 #include "host/cli/cli.h"
 #include "host/cli/progress_reporter.h"
+#include "host/common/atomic_file.h"
 #include "host/common/errors.h"
 #include "host/engine/campaign_runner.h"
 #include "host/propagation/field_description.h"
@@ -41,6 +44,21 @@ nlohmann::ordered_json summary_json(const CampaignRun& run, const std::string& o
   json["seed"] = run.info.seed;
   json["output"] = output;
   return json;
+}
+
+nlohmann::ordered_json basin_json(const BasinMap& basin) {
+  nlohmann::ordered_json classes;
+  for (int k = 0; k < kBasinClassCount; ++k)
+    classes[basin_class_name(static_cast<BasinClass>(k))] = basin.counts[k];
+  nlohmann::ordered_json others = nlohmann::ordered_json::array();
+  for (const Equilibrium& e : basin.equilibria) {
+    others.push_back({{"position", {e.position_m.x, e.position_m.y, e.position_m.z}},
+                      {"class", stability_class_name(e.stability.stability)}});
+  }
+  return {{"columns", basin.grid.columns},
+          {"rows", basin.grid.rows},
+          {"classes", classes},
+          {"other_equilibria", others}};
 }
 
 }  // namespace
@@ -76,6 +94,10 @@ int run_run_command(const RunOptions& o) {
                                   : load_campaign_file(o.campaign_path);
   RunRequest request;
   request.backend = backend_of(o.backend, settings.campaign.backend);
+  if (settings.basin && o.samples > 0) {
+    throw InputError(
+        "--samples: not used with a basin campaign (one sample per pixel of basin.resolution)");
+  }
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
   request.seed = o.seed >= 0 ? static_cast<unsigned long long>(o.seed) : settings.campaign.seed;
   request.threads = o.threads;
@@ -87,20 +109,28 @@ int run_run_command(const RunOptions& o) {
   settings.campaign.seed = request.seed;
   const std::string output = o.out.empty() ? settings.campaign.name + "-results.h5" : o.out;
 
+  require_writable(output);
   ProgressReporter reporter(request.samples, o.quiet || o.json);
   const CampaignRun run =
       run_campaign(settings, request, [&](long long done) { reporter.update(done); });
   reporter.finish();
-  write_results_file(output, settings, run.field.get(), run.outputs, run.summary, run.info,
-                     run.trajectories);
+  const std::optional<BasinMap> basin =
+      settings.basin ? std::optional<BasinMap>(make_basin_map(settings, run.field, run.outputs))
+                     : std::nullopt;
+  write_results_file(output, settings, run.field.data.get(), run.outputs, run.summary, run.info,
+                     run.trajectories, basin ? &*basin : nullptr);
 
   if (o.json) {
-    std::cout << summary_json(run, output).dump(2) << '\n';
+    nlohmann::ordered_json json = summary_json(run, output);
+    if (basin)
+      json["basin"] = basin_json(*basin);
+    std::cout << json.dump(2) << '\n';
     return kExitSuccess;
   }
   const auto& p = run.summary.hold_probability;
   std::cout << fmt::format("campaign  {} ({})\n", settings.campaign.name, settings.source_path)
-            << fmt::format("field     {}\n", field_summary_line(settings.field, run.field.get()))
+            << fmt::format("field     {}\n",
+                           field_summary_line(settings.field, run.field.data.get()))
             << fmt::format("backend   {} on {}\n", run.info.backend, run.info.device)
             << fmt::format("samples   {} (seed {})\n", run.summary.samples, run.info.seed);
   for (int k = 0; k < kSampleOutcomeCount; ++k) {
@@ -112,6 +142,14 @@ int run_run_command(const RunOptions& o) {
             << fmt::format("runtime   {:.3f} s, {:.4g} samples/s\n", run.info.runtime_s,
                            run.summary.samples / std::max(run.info.runtime_s, 1e-9))
             << fmt::format("results   {}\n", output);
+  if (basin) {
+    std::cout << fmt::format("basin     {} x {} pixels, {} other equilibria\n", basin->grid.columns,
+                             basin->grid.rows, basin->equilibria.size());
+    for (int k = 0; k < kBasinClassCount; ++k) {
+      std::cout << fmt::format("  {:<19}{}\n", basin_class_name(static_cast<BasinClass>(k)),
+                               basin->counts[k]);
+    }
+  }
   return kExitSuccess;
 }
 

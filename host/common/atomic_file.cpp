@@ -36,8 +36,18 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
+void require_writable(const std::string& path) {
+  const std::string partial = path + ".partial";
+  std::FILE* probe = std::fopen(partial.c_str(), "wb");
+  if (!probe)
+    throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  std::fclose(probe);
+  std::remove(partial.c_str());
+}
+
 void write_via_partial(const std::string& path,
                        const std::function<void(const std::string& partial_path)>& write) {
+  require_writable(path);
   const std::string partial = path + ".partial";
   try {
     write(partial);

@@ -26,6 +26,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// InputError "cannot write 'path': reason" unless `path`.partial can be created: long runs call
+// it before they start, so a bad --out fails in a second rather than after the run.
+void require_writable(const std::string& path);
+
 // For writers that need a path rather than a stream (HDF5): `write` fills `path`.partial, which
 // is renamed to `path` on success and removed on any failure. The rename failing is an
 // InputError naming `path`.

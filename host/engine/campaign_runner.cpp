@@ -44,7 +44,7 @@ CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& req
   const DispersionPlan plan = make_dispersion_plan(settings, request.samples, request.seed);
 
   CampaignRun run;
-  run.field = field.data;
+  run.field = field;
   run.outputs.resize(request.samples);
   const auto start = std::chrono::steady_clock::now();
   if (have_gpu) {

@@ -5,6 +5,7 @@
 
 #include "fields/field_data.h"
 #include "host/campaign/campaign_settings.h"
+#include "host/campaign/model_factory.h"
 #include "host/engine/outcome_statistics.h"
 #include "host/engine/results_file.h"
 #include "host/engine/sample_batch.h"
@@ -28,7 +29,7 @@ struct CampaignRun {
   SampleOutputs outputs;
   OutcomeSummary summary;
   RunInfo info;
-  std::shared_ptr<const FieldData> field;
+  CampaignField field;  // the sampler the samples ran through, and its data
   std::vector<SampleTrajectory> trajectories;
 };
 

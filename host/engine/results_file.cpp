@@ -106,7 +106,7 @@ void write_trajectories(hid_t file, const std::vector<SampleTrajectory>& traject
 
 void write_file(const std::string& path, const CampaignSettings& settings, const FieldData* field,
                 const SampleOutputs& o, const OutcomeSummary& summary, const RunInfo& run,
-                const std::vector<SampleTrajectory>& trajectories) {
+                const std::vector<SampleTrajectory>& trajectories, const BasinMap* basin) {
   h5::Handle file = h5::create_file(path);
   write_output_header(file, kResultsFormat, kResultsFormatVersion);
   h5::write_string_attribute(file, "seed", std::to_string(run.seed));
@@ -117,6 +117,8 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
   h5::write_string_attribute(file, "field", field_json.dump());
 
   h5::Handle campaign = h5::create_group(file, "campaign");
+  h5::write_string_attribute(campaign, "kind", settings.basin ? "basin" : "dispersion");
+  h5::write_string_attribute(campaign, "description", settings.campaign.description);
   h5::write_string_attribute(campaign, "resolved_json", campaign_to_json(settings).dump(2));
   h5::write_string_attribute(campaign, "source_path", settings.source_path);
   h5::write_string_attribute(campaign, "source_toml", file_text(settings.source_path));
@@ -158,6 +160,8 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
                                     {summary.hold_probability.low, summary.hold_probability.high});
   h5::write_double_attribute(summary_group, "runtime_s", run.runtime_s);
   write_trajectories(file, trajectories);
+  if (basin)
+    write_basin_group(file, *basin);
 }
 
 }  // namespace
@@ -165,9 +169,9 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
 void write_results_file(const std::string& path, const CampaignSettings& settings,
                         const FieldData* field, const SampleOutputs& outputs,
                         const OutcomeSummary& summary, const RunInfo& run,
-                        const std::vector<SampleTrajectory>& trajectories) {
+                        const std::vector<SampleTrajectory>& trajectories, const BasinMap* basin) {
   write_via_partial(path, [&](const std::string& partial) {
-    write_file(partial, settings, field, outputs, summary, run, trajectories);
+    write_file(partial, settings, field, outputs, summary, run, trajectories, basin);
   });
 }
 

@@ -4,6 +4,7 @@
 // the sample index first, SI units in every `units` attribute.
 #include <string>
 
+#include "analysis/basin_map.h"
 #include "fields/field_data.h"
 #include "host/campaign/campaign_settings.h"
 #include "host/engine/outcome_statistics.h"
@@ -24,6 +25,7 @@ struct RunInfo {
 void write_results_file(const std::string& path, const CampaignSettings& settings,
                         const FieldData* field, const SampleOutputs& outputs,
                         const OutcomeSummary& summary, const RunInfo& run,
-                        const std::vector<SampleTrajectory>& trajectories = {});
+                        const std::vector<SampleTrajectory>& trajectories = {},
+                        const BasinMap* basin = nullptr);
 
 }  // namespace eglider

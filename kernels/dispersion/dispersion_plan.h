@@ -28,7 +28,15 @@ enum class DispersionTargetId : int {
 };
 constexpr int kDispersionTargetCount = static_cast<int>(DispersionTargetId::kCount);
 
-enum class DistributionKind : int { kNormal, kUniform, kTruncatedNormal, kLognormal, kList };
+// kPlaneGrid is not a distribution a [[dispersion]] table names: a basin campaign's pixel grid.
+enum class DistributionKind : int {
+  kNormal,
+  kUniform,
+  kTruncatedNormal,
+  kLognormal,
+  kList,
+  kPlaneGrid
+};
 
 constexpr int kMaxDispersions = 16;
 constexpr int kMaxListValues = 256;  // numbers, across all list entries (a 3-vector counts 3)
@@ -53,6 +61,10 @@ struct DispersionEntry {
   int list_count;
   // Stratify each component's uniform over the plan's sample_count samples.
   bool latin_hypercube;
+  // plane_grid: sample i is pixel (i mod grid_columns, i / grid_columns) at
+  // low + column * grid_step[0] + row * grid_step[1] (3-vectors, m).
+  long long grid_columns;
+  double grid_step[2][3];
 };
 
 struct DispersionPlan {

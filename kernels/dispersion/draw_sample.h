@@ -64,8 +64,20 @@ EGLIDER_HD void entry_uniforms(const DispersionPlan& plan, const DispersionEntry
   }
 }
 
+// A pixel centre of a basin map: no random numbers, the sample index is the pixel.
+EGLIDER_HD void draw_plane_grid(const DispersionEntry& entry, long long sample_index, double* out) {
+  const double column = static_cast<double>(sample_index % entry.grid_columns);
+  const double row = static_cast<double>(sample_index / entry.grid_columns);
+  for (int c = 0; c < 3; ++c)
+    out[c] = madd(row, entry.grid_step[1][c], madd(column, entry.grid_step[0][c], entry.low[c]));
+}
+
 EGLIDER_HD void draw_entry(const DispersionPlan& plan, const DispersionEntry& entry,
                            long long sample_index, double* out) {
+  if (entry.kind == DistributionKind::kPlaneGrid) {
+    draw_plane_grid(entry, sample_index, out);
+    return;
+  }
   const int dimension = entry.dimension;
   double u[3];
   entry_uniforms(plan, entry, sample_index, entry.kind == DistributionKind::kList ? 1 : dimension,
@@ -114,6 +126,8 @@ EGLIDER_HD void draw_entry(const DispersionPlan& plan, const DispersionEntry& en
         out[c] = values[c];
       break;
     }
+    case DistributionKind::kPlaneGrid:
+      break;  // drawn above
   }
 }
 

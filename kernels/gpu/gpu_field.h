@@ -13,7 +13,10 @@ enum class TextureMode : int {
   kHardwareLinear = 1,  // the texture unit's trilinear filter: fast, 8-bit fractional weights
 };
 
-const char* texture_mode_name(TextureMode mode);
+// Inline: CPU-only builds name the mode too (eglider compare's output).
+inline const char* texture_mode_name(TextureMode mode) {
+  return mode == TextureMode::kHardwareLinear ? "hardware-linear" : "precise";
+}
 
 // Samples `field` at RIC points on the GPU through the texture path (tests, error measurement).
 std::vector<FieldGradientSample> sample_field_gpu(const GridField& field, TextureMode mode,

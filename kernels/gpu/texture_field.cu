@@ -6,10 +6,6 @@
 
 namespace eglider {
 
-const char* texture_mode_name(TextureMode mode) {
-  return mode == TextureMode::kHardwareLinear ? "hardware-linear" : "precise";
-}
-
 DeviceTexture::DeviceTexture(const GridField& field, TextureMode mode) {
   const GridGeometry& g = field.geometry;
   const size_t count = static_cast<size_t>(g.nodes[0]) * g.nodes[1] * g.nodes[2];

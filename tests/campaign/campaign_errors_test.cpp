@@ -95,7 +95,7 @@ TEST_CASE("unknown section: did-you-mean, else the valid sections", "[campaign]"
        "bad.toml:14: propagaton: unknown section; did you mean 'propagation'?"},
       {with_appended("[plasma]\n"),
        "bad.toml:14: plasma: unknown section; valid sections: campaign, body, orbit, spacecraft, "
-       "sun, field, initial, propagation, hold, dispersion"},
+       "sun, field, initial, propagation, hold, dispersion, basin"},
   });
 }
 

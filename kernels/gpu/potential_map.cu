@@ -1,0 +1,113 @@
+// The zero-velocity map on the GPU: one thread per pixel through potential_map_pixel, the CPU's
+// function. This file is compiled with --fmad=false (CMakeLists.txt) so that the device does the
+// same rounding as the host and the two maps agree to a few ulp.
+#include "kernels/gpu/cuda_check.h"
+#include "kernels/gpu/device_buffer.cuh"
+#include "kernels/gpu/potential_map.h"
+
+namespace eglider {
+namespace {
+
+template <class Field>
+__global__ void potential_map_kernel(DynamicsModel model, Field field, double body_radius_m,
+                                     MapPlaneAxes plane, const double* __restrict__ axis0_m,
+                                     const double* __restrict__ axis1_m, int columns, int rows,
+                                     double* potential, unsigned char* flags) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  const int j = blockIdx.y * blockDim.y + threadIdx.y;
+  if (i >= columns || j >= rows)
+    return;
+  const MapPixel pixel = potential_map_pixel(model, field, body_radius_m,
+                                             plane_point_m(plane, axis0_m[i], axis1_m[j]));
+  const long long index = static_cast<long long>(j) * columns + i;
+  potential[index] = pixel.potential_m2_s2;
+  flags[index] = pixel.flag;
+}
+
+// Owns a pair of CUDA events; destroyed on every path out.
+class EventPair {
+ public:
+  EventPair() {
+    EGLIDER_CUDA_CHECK(cudaEventCreate(&start_));
+    const cudaError_t status = cudaEventCreate(&stop_);
+    if (status != cudaSuccess)
+      cudaEventDestroy(start_);
+    EGLIDER_CUDA_CHECK(status);
+  }
+  ~EventPair() {
+    cudaEventDestroy(start_);
+    cudaEventDestroy(stop_);
+  }
+  EventPair(const EventPair&) = delete;
+  EventPair& operator=(const EventPair&) = delete;
+  cudaEvent_t start() const { return start_; }
+  cudaEvent_t stop() const { return stop_; }
+
+ private:
+  cudaEvent_t start_ = nullptr;
+  cudaEvent_t stop_ = nullptr;
+};
+
+template <class Field>
+GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double body_radius_m,
+                       const MapPlaneAxes& plane, const std::vector<double>& axis0_m,
+                       const std::vector<double>& axis1_m) {
+  const int columns = static_cast<int>(axis0_m.size());
+  const int rows = static_cast<int>(axis1_m.size());
+  const size_t pixels = static_cast<size_t>(columns) * rows;
+  GpuPotentialMap map{{}, {}, 0.0};
+  if (pixels == 0)
+    return map;
+  const auto d_axis0 = device_copy_of(axis0_m);
+  const auto d_axis1 = device_copy_of(axis1_m);
+  const auto d_potential = device_zeros<double>(pixels);
+  const auto d_flags = device_zeros<unsigned char>(pixels);
+  const dim3 block(32, 8);
+  const dim3 grid((columns + block.x - 1) / block.x, (rows + block.y - 1) / block.y);
+  const EventPair events;
+  EGLIDER_CUDA_CHECK(cudaEventRecord(events.start()));
+  potential_map_kernel<<<grid, block>>>(model, field, body_radius_m, plane, d_axis0.get(),
+                                        d_axis1.get(), columns, rows, d_potential.get(),
+                                        d_flags.get());
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
+  EGLIDER_CUDA_CHECK(cudaEventRecord(events.stop()));
+  EGLIDER_CUDA_CHECK(cudaEventSynchronize(events.stop()));
+  float elapsed_ms = 0.0f;
+  EGLIDER_CUDA_CHECK(cudaEventElapsedTime(&elapsed_ms, events.start(), events.stop()));
+  map.potential_m2_s2 = host_copy_of(d_potential, pixels);
+  map.flags = host_copy_of(d_flags, pixels);
+  map.kernel_ms = elapsed_ms;
+  return map;
+}
+
+}  // namespace
+
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const NoField& field,
+                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m) {
+  return launch(model, field, body_radius_m, plane, axis0_m, axis1_m);
+}
+
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField& field,
+                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m) {
+  return launch(model, field, body_radius_m, plane, axis0_m, axis1_m);
+}
+
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
+                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m) {
+  const GridGeometry& g = field.geometry;
+  const size_t values = 4ull * g.nodes[0] * g.nodes[1] * g.nodes[2];
+  const auto d_nodes = device_alloc<double>(values);
+  EGLIDER_CUDA_CHECK(
+      cudaMemcpy(d_nodes.get(), field.nodes, values * sizeof(double), cudaMemcpyHostToDevice));
+  GridField device_field = field;
+  device_field.nodes = d_nodes.get();
+  return launch(model, device_field, body_radius_m, plane, axis0_m, axis1_m);
+}
+
+}  // namespace eglider

@@ -1,0 +1,44 @@
+# eglider equilibria: keys of the JSON document, the HDF5 file, and every kind of bad input.
+
+# The reference case at Q = 0: one unstable dark-side point at the root of
+# 3 N^2 x - mu/x^2 + a_p = 0, x = 177.452548 m (tests/analysis/equilibria_test.cpp).
+eglider_cli_case(equilibria_reference_json CODE 0
+                 ARGS equilibria campaigns/reference.toml --qm 0 --json
+                 STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": false.*\"convention\": \"U = .*C = \\|v\\|\\^2 \\+ 2 U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
+# The default campaign's synthetic field: the stable sunlit hover point at x = -42 m.
+eglider_cli_case(equilibria_default_stable_sunlit CODE 0
+                 ARGS equilibria campaigns/default.toml --qm -6.5642e-5 --json
+                 STDOUT "\"synthetic\": true.*\"position\": \\[\n +-42\\.000[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],[^}]*\"class\": \"stable\"")
+eglider_cli_case(equilibria_table CODE 0
+                 ARGS equilibria campaigns/reference.toml --qm-list 0,1e-6
+                 STDOUT "Q/M = 0 C/kg: 1 equilibrium.*177\\.45254[0-9] +0\\.000000 +0\\.000000.*unstable +saddle x center x center +no.*Q/M = 1e-06 C/kg")
+eglider_cli_case(equilibria_out CODE 0
+                 ARGS equilibria campaigns/reference.toml --qm 0
+                      --out ${EGLIDER_CLI_OUT}/equilibria.h5
+                 STDOUT "wrote .*equilibria.h5" FILE ${EGLIDER_CLI_OUT}/equilibria.h5)
+eglider_cli_case(equilibria_missing_qm CODE 2 ARGS equilibria campaigns/reference.toml
+                 STDERR "exactly one of --qm QM or --qm-list")
+eglider_cli_case(equilibria_both_qm CODE 2
+                 ARGS equilibria campaigns/reference.toml --qm 0 --qm-list 0,1e-6
+                 STDERR "exactly one of --qm QM or --qm-list")
+eglider_cli_case(equilibria_qm_not_finite CODE 2 ARGS equilibria campaigns/reference.toml --qm nan
+                 STDERR "--qm: must be a finite number in C/kg \\(got 'nan'\\)")
+eglider_cli_case(equilibria_qm_list_bad CODE 2
+                 ARGS equilibria campaigns/reference.toml --qm-list 0,,1e-6
+                 STDERR "--qm-list: must be comma-separated finite numbers")
+eglider_cli_case(equilibria_region_count CODE 2
+                 ARGS equilibria campaigns/reference.toml --qm 0 --region -1,1,-1,1,-1
+                      --out ${EGLIDER_CLI_OUT}/bad_region.h5
+                 STDERR "--region: expected 6 finite numbers X0,X1,Y0,Y1,Z0,Z1"
+                 NO_FILE ${EGLIDER_CLI_OUT}/bad_region.h5)
+eglider_cli_case(equilibria_region_order CODE 2
+                 ARGS equilibria campaigns/reference.toml --qm 0 --region -1,1,2,2,-1,1
+                 STDERR "--region: needs y0 < y1 \\(got y0 = 2, y1 = 2\\)")
+eglider_cli_case(equilibria_eccentric CODE 2
+                 ARGS equilibria ${EGLIDER_CLI_DATA}/equilibria_eccentric.toml --qm 0
+                      --out ${EGLIDER_CLI_OUT}/eccentric.h5
+                 STDERR "orbit.eccentricity = 0.2: the equilibrium analyses need a circular orbit"
+                 NO_FILE ${EGLIDER_CLI_OUT}/eccentric.h5)
+eglider_cli_case(equilibria_unwritable_out CODE 2
+                 ARGS equilibria campaigns/reference.toml --qm 0 --out /nonexistent-dir/e.h5
+                 STDERR "/nonexistent-dir/e.h5")

@@ -1,0 +1,49 @@
+# `eglider hover`: keys, sweeps, the HDF5 output, and bad input (exit 2, no file left behind).
+set(HOVER_DEFAULT campaigns/default.toml)
+
+eglider_cli_case(hover_table CODE 0 ARGS hover ${HOVER_DEFAULT} --points 25
+                 STDOUT "field +SYNTHETIC.*stable +1-D.*Q/M \\[C/kg\\].*3-D class")
+eglider_cli_case(hover_json_keys CODE 0 ARGS hover ${HOVER_DEFAULT} --points 25 --json
+                 STDOUT "\"synthetic\": true.*\"units\": {.*\"qm\": \"C kg-1\".*\"held_fixed\": {}.*\"rows\": \\[\n +{\n +\"x\": [-0-9.e]+,\n +\"qm\": [-0-9.e]+,\n +\"E_x\": [-0-9.e]+,\n +\"qm_E_x_needed\": [-0-9.e]+,\n +\"d2U_dx2\": [-0-9.e]+,\n +\"stable_1d\": (true|false),\n +\"class\": \"[a-z_]+\",\n +\"mode_type\": \"[a-z x]+\",\n +\"hessian_eigenvalues\": \\[")
+# The campaign's own radius normalises to exactly 1.
+eglider_cli_case(hover_sweep_radius CODE 0
+                 ARGS hover ${HOVER_DEFAULT} --points 13 --sweep radius=0.065,0.5 --json
+                 STDOUT "\"held_fixed\": {\n +\"radius\": \"spacecraft mass.*\"radius\": 0\\.065,\n +\"qm_normalized\": 1\\.0\n.*\"radius\": 0\\.5,\n +\"qm_normalized\": [0-9]")
+eglider_cli_case(hover_sweep_distance CODE 0
+                 ARGS hover ${HOVER_DEFAULT} --points 13 --sweep distance_au=0.4,3.3 --json
+                 STDOUT "\"distance_au\": \"the plasma field.*\"distance_au\": 3\\.3,\n +\"qm_normalized\": [0-9]")
+eglider_cli_case(hover_sweep_tables CODE 0
+                 ARGS hover ${HOVER_DEFAULT} --points 13 --sweep distance_au=0.4
+                 STDOUT "sweep +distance_au.*held fixed: the plasma field.*distance_au = 0\\.4 AU")
+# No field: no charge hovers anywhere, and the JSON says null rather than printing inf or NaN.
+eglider_cli_case(hover_no_field_null CODE 0 ARGS hover campaigns/reference.toml --points 5 --json
+                 STDOUT "\"qm\": null,.*\"note\": \"E_x = 0")
+eglider_cli_case(hover_out_file CODE 0
+                 ARGS hover ${HOVER_DEFAULT} --points 13 --sweep radius=0.1,1 --sweep distance_au=2.2
+                      --out ${EGLIDER_CLI_OUT}/hover.h5
+                 FILE ${EGLIDER_CLI_OUT}/hover.h5)
+
+eglider_cli_case(hover_points_too_few CODE 2
+                 ARGS hover ${HOVER_DEFAULT} --points 1 --out ${EGLIDER_CLI_OUT}/hover_bad.h5
+                 STDERR "--points" NO_FILE ${EGLIDER_CLI_OUT}/hover_bad.h5)
+eglider_cli_case(hover_from_above_to CODE 2
+                 ARGS hover ${HOVER_DEFAULT} --from 20 --to -20 --out ${EGLIDER_CLI_OUT}/hover_bad.h5
+                 STDERR "--from 20 --to -20: --from must be below --to" NO_FILE ${EGLIDER_CLI_OUT}/hover_bad.h5)
+eglider_cli_case(hover_inside_body CODE 2 ARGS hover ${HOVER_DEFAULT} --from -10 --to 10
+                 STDERR "every point lies inside the body")
+eglider_cli_case(hover_from_not_a_number CODE 2 ARGS hover ${HOVER_DEFAULT} --from abc
+                 STDERR "--from")
+eglider_cli_case(hover_unknown_sweep CODE 2
+                 ARGS hover ${HOVER_DEFAULT} --sweep radiu=0.1 --out ${EGLIDER_CLI_OUT}/hover_bad.h5
+                 STDERR "unknown sweep 'radiu'; did you mean 'radius'" NO_FILE ${EGLIDER_CLI_OUT}/hover_bad.h5)
+eglider_cli_case(hover_negative_radius CODE 2 ARGS hover ${HOVER_DEFAULT} --sweep radius=0.1,-1
+                 STDERR "--sweep radius: every value must be > 0 \\(got -1\\)")
+eglider_cli_case(hover_zero_distance CODE 2 ARGS hover ${HOVER_DEFAULT} --sweep distance_au=0
+                 STDERR "--sweep distance_au: every value must be > 0")
+eglider_cli_case(hover_sweep_not_a_number CODE 2 ARGS hover ${HOVER_DEFAULT} --sweep radius=0.1,x
+                 STDERR "--sweep radius: 'x' is not a finite number")
+eglider_cli_case(hover_sweep_no_values CODE 2 ARGS hover ${HOVER_DEFAULT} --sweep radius
+                 STDERR "--sweep radius: expected radius=V1,V2")
+eglider_cli_case(hover_sweep_twice CODE 2
+                 ARGS hover ${HOVER_DEFAULT} --sweep radius=0.1 --sweep radius=0.2
+                 STDERR "--sweep radius: given twice")

@@ -15,7 +15,8 @@ file(GLOB EGLIDER_HOST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/propagation/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
-     ${CMAKE_SOURCE_DIR}/analysis/*.cpp)
+     ${CMAKE_SOURCE_DIR}/analysis/*.cpp
+     ${CMAKE_SOURCE_DIR}/analysis/report/*.cpp)
 list(REMOVE_ITEM EGLIDER_HOST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 
 add_library(eglider_host STATIC ${EGLIDER_HOST_SOURCES})

@@ -40,6 +40,13 @@ file(GLOB EGLIDER_REPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 eglider_add_catch_test(report_tests SOURCES ${EGLIDER_REPORT_TEST_SOURCES}
                        LIBRARIES eglider_plot ZLIB::ZLIB)
 
+file(GLOB EGLIDER_REPORT_HOST_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/host/*.cpp)
+if(EGLIDER_REPORT_HOST_TEST_SOURCES)
+  eglider_add_catch_test(report_host_tests SOURCES ${EGLIDER_REPORT_HOST_TEST_SOURCES}
+                         LIBRARIES eglider_host)
+endif()
+
 add_subdirectory(cli)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)

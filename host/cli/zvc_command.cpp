@@ -161,22 +161,23 @@ void print_summary(const CampaignSettings& settings, const FieldData* field,
   const auto& e = map.extent_m;
   const char* a = ric_axis_name(map.axes.axis0);
   const char* b = ric_axis_name(map.axes.axis1);
-  std::cout << fmt::format("campaign    {} ({})\n", settings.campaign.name, settings.source_path)
-            << fmt::format("field       {}\n", field_summary_line(settings.field, field))
-            << fmt::format(
-                   "map         {} plane at {} = {} m: {} [{}, {}] m x {} [{}, {}] m, "
-                   "{} x {} pixels\n",
-                   map_plane_name(map.plane), ric_axis_name(map.axes.normal_axis),
-                   map.axes.offset_m, a, e[0], e[1], b, e[2], e[3], map.columns(), map.rows())
-            << fmt::format("Q/M         {:.6g} C/kg\n", map.charge_to_mass_C_kg)
-            << fmt::format("U           [{:.9g}, {:.9g}] m^2/s^2 ({})\n", map.min_potential_m2_s2,
-                           map.max_potential_m2_s2, kJacobiConvention)
-            << fmt::format("masked      {} pixels inside the body, {} outside the field domain\n",
-                           count_flag(map, kMapPixelInsideBody),
-                           count_flag(map, kMapPixelOutsideField))
-            << fmt::format("backend     {} on {}: {:.3f} s\n", map.backend, map.device,
-                           map.runtime_s)
-            << fmt::format("equilibria  {} in the plane\n", map.equilibria.size());
+  std::cout
+      << fmt::format("campaign    {} ({})\n", settings.campaign.name, settings.source_path)
+      << fmt::format("field       {}\n", field_summary_line(settings.field, field))
+      << fmt::format(
+             "map         {} plane at {} = {} m: {} [{}, {}] m x {} [{}, {}] m, "
+             "{} x {} pixels\n",
+             map_plane_name(map.plane), ric_axis_name(map.axes.normal_axis), map.axes.offset_m, a,
+             e[0], e[1], b, e[2], e[3], map.columns(), map.rows())
+      << fmt::format("Q/M         {:.6g} C/kg\n", map.charge_to_mass_C_kg)
+      << (std::isnan(map.min_potential_m2_s2)
+              ? std::string("U           none: every pixel lies inside the body\n")
+              : fmt::format("U           [{:.9g}, {:.9g}] m^2/s^2 ({})\n", map.min_potential_m2_s2,
+                            map.max_potential_m2_s2, kJacobiConvention))
+      << fmt::format("masked      {} pixels inside the body, {} outside the field domain\n",
+                     count_flag(map, kMapPixelInsideBody), count_flag(map, kMapPixelOutsideField))
+      << fmt::format("backend     {} on {}: {:.3f} s\n", map.backend, map.device, map.runtime_s)
+      << fmt::format("equilibria  {} in the plane\n", map.equilibria.size());
   for (const MapEquilibrium& m : map.equilibria) {
     const Equilibrium& q = m.equilibrium;
     std::cout << fmt::format("  [{:.6g}, {:.6g}, {:.6g}] m  {} ({})  C = {:.9g} m^2/s^2\n",

@@ -3,12 +3,17 @@
 // section 6 marked on a field-free map.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "analysis/zero_velocity_map.h"
+#include "analysis/zero_velocity_map_file.h"
 #include "host/campaign/campaign_loader.h"
+#include "host/io/hdf5.h"
 #include "kernels/physics/constants.h"
+#include "tests/support/temp_dir.h"
 
 namespace eglider {
 namespace {
@@ -201,6 +206,49 @@ TEST_CASE("The Hill points are marked on a field-free map as unstable", "[zvc]")
     CHECK(q.stability.mode_type == "saddle x center x center");
     CHECK(map.equilibria[k].jacobi_C_m2_s2 == Approx(-3.0 * kMu / hill_m).epsilon(1e-10));
   }
+}
+
+TEST_CASE("The HDF5 file holds the map, its axes, the mask and the equilibria", "[zvc]") {
+  const AnalysisModel model = model_of("none", R"(source = "none")", "");
+  ZeroVelocityMap map = compute_zero_velocity_map(
+      model, 0.0, cpu_settings(MapPlane::kXZ, 0.0, {-3000, 3000, -1000, 1000}, 31, 11));
+  mark_equilibria(model, 2, &map);
+  REQUIRE(map.equilibria.size() == 2);  // the Hill points, on the xz plane too
+  const testing::TempDir dir("zvc-file");
+  const std::string path = dir.file("map.h5");
+  write_zero_velocity_map_file(path, map, "<test>", {{"source", "none"}, {"synthetic", false}});
+  CHECK_FALSE(std::filesystem::exists(path + ".partial"));
+
+  const h5::Handle file = h5::open_file_read(path);
+  CHECK(h5::read_string_attribute(file, "format") == "eglider-zvc");
+  CHECK(h5::read_double_attribute(file, "field_synthetic") == 0.0);
+  const h5::Handle group = h5::open_group(file, "zvc");
+  CHECK(h5::read_string_attribute(group, "plane") == "xz");
+  CHECK(h5::read_string_attribute(group, "normal_axis") == "y");
+  CHECK(h5::read_string_attribute(group, "convention") == kJacobiConvention);
+  const h5::Handle u = h5::open_dataset(group, "U_m2_s2");
+  CHECK(h5::dataset_dims(u) == std::vector<hsize_t>{11, 31});  // [rows][columns]
+  const std::vector<double> stored = h5::read_double_dataset(u);
+  REQUIRE(stored.size() == map.potential_m2_s2.size());
+  for (size_t k = 0; k < stored.size(); ++k) {
+    const double expected = map.potential_m2_s2[k];
+    CHECK((stored[k] == expected || (std::isnan(stored[k]) && std::isnan(expected))));
+  }
+  const h5::Handle axis1 = h5::open_dataset(group, "axis1_m");
+  CHECK(h5::read_string_attribute(axis1, "ric_axis") == "z");
+  CHECK(h5::read_double_dataset(axis1) == map.axis1_m);
+  const std::vector<double> mask = h5::read_double_dataset(h5::open_dataset(group, "mask"));
+  // The centre pixel (x = 0, z = 0) is inside the body; no field, so nothing else is masked.
+  CHECK(mask[5 * 31 + 15] == kMapPixelInsideBody);
+  CHECK(std::count(mask.begin(), mask.end(), 0.0) == 31 * 11 - 1);
+  const h5::Handle equilibria = h5::open_group(group, "equilibria");
+  const std::vector<double> c =
+      h5::read_double_dataset(h5::open_dataset(equilibria, "jacobi_C_m2_s2"));
+  REQUIRE(c.size() == 2);
+  CHECK(c[0] == map.equilibria[0].jacobi_C_m2_s2);
+  CHECK(h5::read_double_dataset(h5::open_dataset(equilibria, "class")) ==
+        std::vector<double>{2.0, 2.0});  // unstable
+  CHECK(h5::dataset_dims(h5::open_dataset(equilibria, "position_m")) == std::vector<hsize_t>{2, 3});
 }
 
 TEST_CASE("Bad map settings are refused naming the option", "[zvc]") {

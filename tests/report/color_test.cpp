@@ -10,7 +10,9 @@
 namespace eglider::plot {
 namespace {
 
-double luminance(Color c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
+double luminance(Color c) {
+  return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
 
 TEST_CASE("viridis ends at the published colours") {
   CHECK(hex(viridis(0.0)) == "#440154");
@@ -50,6 +52,8 @@ TEST_CASE("the Okabe-Ito palette has its eight colours and wraps") {
   CHECK(hex(okabe_ito(2)) == "#009e73");
   CHECK(hex(okabe_ito(7)) == "#000000");
   CHECK(okabe_ito(kOkabeItoCount) == okabe_ito(0));
+  CHECK(okabe_ito_palette().size() == kOkabeItoCount);
+  CHECK(okabe_ito_palette()[3] == okabe_ito(3));
   for (std::size_t i = 0; i < kOkabeItoCount; ++i) {
     for (std::size_t j = i + 1; j < kOkabeItoCount; ++j) {
       CHECK(okabe_ito(i) != okabe_ito(j));

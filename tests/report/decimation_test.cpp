@@ -21,8 +21,8 @@ TEST_CASE("thinning keeps every point of a rare category") {
   CHECK(kept.size() == 5000);
   CHECK(std::is_sorted(kept.begin(), kept.end()));
   CHECK(std::adjacent_find(kept.begin(), kept.end()) == kept.end());
-  const auto rare = std::count_if(kept.begin(), kept.end(),
-                                  [&](std::size_t i) { return category[i] == 1; });
+  const auto rare =
+      std::count_if(kept.begin(), kept.end(), [&](std::size_t i) { return category[i] == 1; });
   CHECK(rare == 30);
 }
 

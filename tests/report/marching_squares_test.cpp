@@ -145,8 +145,8 @@ TEST_CASE("cells with a NaN corner contribute nothing and break the loop") {
 }
 
 TEST_CASE("an all-NaN grid has no contours") {
-  GridSamples grid{0.0, 1.0, 0.0, 1.0, 3, 3,
-                   std::vector<double>(9, std::numeric_limits<double>::quiet_NaN())};
+  GridSamples grid{
+      0.0, 1.0, 0.0, 1.0, 3, 3, std::vector<double>(9, std::numeric_limits<double>::quiet_NaN())};
   CHECK(contour_segments(grid, 0.0).empty());
   CHECK(contour_lines(grid, 0.0).empty());
 }

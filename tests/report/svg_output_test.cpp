@@ -132,8 +132,8 @@ Figure every_mark_figure() {
 TEST_CASE("a figure with every mark kind is well-formed XML") {
   const std::string svg = render_svg(every_mark_figure());
   require_well_formed(svg);
-  for (const char* element : {"<image", "<path", "<circle", "<text", "<linearGradient",
-                              "<clipPath", "<title>", "<desc>"}) {
+  for (const char* element : {"<image", "<path", "<circle", "<text", "<linearGradient", "<clipPath",
+                              "<title>", "<desc>"}) {
     CHECK(count_of(svg, element) > 0);
   }
 }

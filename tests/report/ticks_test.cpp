@@ -1,4 +1,4 @@
-// Nice ticks for known ranges: Heckbert's 1-2-5 steps on linear axes, decades on log axes, and the
+// Nice ticks for known ranges: 1-2-5 steps on linear axes, decades on log axes, and the
 // tick values exact (0.6, not 0.6000000000000001).
 #include <catch2/catch.hpp>
 
@@ -41,6 +41,12 @@ TEST_CASE("a range across zero widens to -50 .. 150 by 50") {
   CHECK(range.step == 50.0);
   CHECK(linear_ticks(-42.0, 112.0, 5) == Ticks{0.0, 50.0, 100.0});
   CHECK(linear_ticks(range.lo, range.hi, 5) == Ticks{-50.0, 0.0, 50.0, 100.0, 150.0});
+}
+
+TEST_CASE("widening stays close to the data") {
+  const NiceRange range = nice_range(0.0, 1045.0, 6);
+  CHECK(range.hi == 1200.0);
+  CHECK(range.step == 200.0);
 }
 
 TEST_CASE("tick counts stay near the target over many magnitudes") {

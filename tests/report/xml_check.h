@@ -15,7 +15,9 @@ namespace eglider::testing {
 
 constexpr const char* kXmllint = "/usr/bin/xmllint";
 
-inline bool have_xmllint() { return std::filesystem::exists(kXmllint); }
+inline bool have_xmllint() {
+  return std::filesystem::exists(kXmllint);
+}
 
 // xmllint's verdict on the markup: "" when well-formed, else its messages.
 inline std::string xmllint_errors(const std::string& markup) {
@@ -64,11 +66,13 @@ inline std::string tag_balance_errors(const std::string& markup) {
     }
     const bool closing = markup.compare(at, 2, "</") == 0;
     std::size_t name_end = at + (closing ? 2 : 1);
-    while (name_end < markup.size() && (std::isalnum(static_cast<unsigned char>(markup[name_end])) ||
-                                        markup[name_end] == '-' || markup[name_end] == ':')) {
+    while (name_end < markup.size() &&
+           (std::isalnum(static_cast<unsigned char>(markup[name_end])) || markup[name_end] == '-' ||
+            markup[name_end] == ':')) {
       ++name_end;
     }
-    const std::string name = markup.substr(at + (closing ? 2 : 1), name_end - at - (closing ? 2 : 1));
+    const std::string name =
+        markup.substr(at + (closing ? 2 : 1), name_end - at - (closing ? 2 : 1));
     if (name.empty()) {
       return "a '<' that starts no tag at " + std::to_string(at);
     }

@@ -104,6 +104,12 @@ Color viridis_anchor(std::size_t index) {
   return {to_byte(a[0]), to_byte(a[1]), to_byte(a[2])};
 }
 
-Color okabe_ito(std::size_t index) { return kOkabeIto[index % kOkabeItoCount]; }
+Color okabe_ito(std::size_t index) {
+  return kOkabeIto[index % kOkabeItoCount];
+}
+
+std::vector<Color> okabe_ito_palette() {
+  return {kOkabeIto.begin(), kOkabeIto.end()};
+}
 
 }  // namespace eglider::plot

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace eglider::plot {
 
@@ -13,8 +14,12 @@ struct Color {
   std::uint8_t b = 0;
 };
 
-inline bool operator==(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
-inline bool operator!=(Color a, Color b) { return !(a == b); }
+inline bool operator==(Color a, Color b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+inline bool operator!=(Color a, Color b) {
+  return !(a == b);
+}
 
 // "#rrggbb", lower case.
 std::string hex(Color color);
@@ -31,6 +36,8 @@ Color viridis_anchor(std::size_t index);
 // blue, orange, bluish green, vermillion, reddish purple, sky blue, yellow, black. Wraps around.
 constexpr std::size_t kOkabeItoCount = 8;
 Color okabe_ito(std::size_t index);
+// All eight, in that order: the default category colours.
+std::vector<Color> okabe_ito_palette();
 
 constexpr Color kBlack{0, 0, 0};
 constexpr Color kWhite{255, 255, 255};

@@ -68,22 +68,19 @@ std::string render_colorbar(const HeatMapMark& map, double left, double top, dou
     const std::size_t bands = map.band_levels.size() - 1;
     for (std::size_t band = 0; band < bands; ++band) {
       const double y_top = y_of(map.band_levels[band + 1]);
-      svg += "<rect x=\"" + x + "\" y=\"" + svg_number(y_top) + "\" width=\"" + w +
-             "\" height=\"" + svg_number(y_of(map.band_levels[band]) - y_top) + "\" fill=\"" +
+      svg += "<rect x=\"" + x + "\" y=\"" + svg_number(y_top) + "\" width=\"" + w + "\" height=\"" +
+             svg_number(y_of(map.band_levels[band]) - y_top) + "\" fill=\"" +
              hex(band_color(band, bands)) + "\"/>";
     }
   } else {
     // The gradient's stops are viridis's own anchors, so it interpolates as the heat map does.
-    svg += "<defs><linearGradient id=\"" + gradient_id +
-           "\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">";
+    svg += "<defs><linearGradient id=\"" + gradient_id + "\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">";
     for (std::size_t i = 0; i < kViridisAnchorCount; ++i) {
-      svg += "<stop offset=\"" +
-             svg_number(static_cast<double>(i) / (kViridisAnchorCount - 1), 4) +
+      svg += "<stop offset=\"" + svg_number(static_cast<double>(i) / (kViridisAnchorCount - 1), 4) +
              "\" stop-color=\"" + hex(viridis_anchor(i)) + "\"/>";
     }
-    svg += "</linearGradient></defs><rect x=\"" + x + "\" y=\"" + svg_number(top) +
-           "\" width=\"" + w + "\" height=\"" + svg_number(height) + "\" fill=\"url(#" +
-           gradient_id + ")\"/>";
+    svg += "</linearGradient></defs><rect x=\"" + x + "\" y=\"" + svg_number(top) + "\" width=\"" +
+           w + "\" height=\"" + svg_number(height) + "\" fill=\"url(#" + gradient_id + ")\"/>";
   }
   svg += "<rect x=\"" + x + "\" y=\"" + svg_number(top) + "\" width=\"" + w + "\" height=\"" +
          svg_number(height) + "\" fill=\"none\" stroke=\"#000\" stroke-width=\"0.6\"/>";
@@ -95,8 +92,8 @@ std::string render_colorbar(const HeatMapMark& map, double left, double top, dou
   svg += "<g font-size=\"" + svg_number(kTickFontPx) + "\">";
   for (std::size_t i = 0; i < ticks.size(); ++i) {
     const double y = y_of(ticks[i]);
-    svg += "<path d=\"M" + svg_number(tick_left) + " " + svg_number(y) + "h" +
-           svg_number(kTickPx) + "\" stroke=\"#000\" stroke-width=\"0.8\"/>";
+    svg += "<path d=\"M" + svg_number(tick_left) + " " + svg_number(y) + "h" + svg_number(kTickPx) +
+           "\" stroke=\"#000\" stroke-width=\"0.8\"/>";
     svg += "<text x=\"" + svg_number(tick_left + kTickPx + 3.0) + "\" y=\"" +
            svg_number(y + 0.35 * kTickFontPx) + "\">" + escape_xml(labels[i]) + "</text>";
     widest = std::max(widest, text_width_px(labels[i], kTickFontPx));

@@ -1,7 +1,6 @@
 #pragma once
 // The colour bar beside a figure's first heat map: the colour map against the values, with
 // ticks; for a banded map, one block per band with ticks at the band levels.
-#include <optional>
 #include <string>
 
 #include "analysis/report/plot/figure.h"

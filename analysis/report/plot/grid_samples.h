@@ -11,8 +11,8 @@ struct GridSamples {
   double x_last = 1.0;
   double y_first = 0.0;
   double y_last = 1.0;
-  int columns = 0;  // >= 2
-  int rows = 0;     // >= 2
+  int columns = 0;             // >= 2
+  int rows = 0;                // >= 2
   std::vector<double> values;  // values[row * columns + column]; NaN where there is no value
 
   double at(int column, int row) const {

@@ -105,8 +105,8 @@ IndexedImage category_map_image(const CategoryMapMark& map, bool flip_x, bool fl
   image.palette.push_back(kWhite);
   image.transparent_index = none;
   image.pixels = pixels_of(map.grid, flip_x, flip_y, [&](double value) -> std::uint8_t {
-    const bool is_category = std::isfinite(value) && value >= 0.0 && value < none &&
-                             value == std::floor(value);
+    const bool is_category =
+        std::isfinite(value) && value >= 0.0 && value < none && value == std::floor(value);
     return is_category ? static_cast<std::uint8_t>(value) : none;
   });
   return image;

@@ -61,9 +61,7 @@ struct EntriesOf {
   }
   void operator()(const HistogramMark& m) const { add(m.label, area(m.color, m.opacity)); }
   void operator()(const BarMark& m) const { add(m.label, area(m.color, 1.0)); }
-  void operator()(const CircleMark& m) const {
-    add(m.label, line(m.stroke, m.dash, m.width_px));
-  }
+  void operator()(const CircleMark& m) const { add(m.label, line(m.stroke, m.dash, m.width_px)); }
   void operator()(const MarkerMark& m) const {
     LegendEntry entry;
     entry.swatch = Swatch::kMarker;
@@ -89,8 +87,7 @@ std::string swatch(const LegendEntry& entry, double left, double middle) {
     case Swatch::kLine:
       return "<path d=\"M" + svg_number(left) + " " + svg_number(middle) + "h" +
              svg_number(kSwatchPx) + "\" stroke=\"" + color + "\" stroke-width=\"" +
-             svg_number(entry.width_px) + "\"" + dash_attribute(entry.dash, entry.width_px) +
-             "/>";
+             svg_number(entry.width_px) + "\"" + dash_attribute(entry.dash, entry.width_px) + "/>";
     case Swatch::kArea:
       return "<rect x=\"" + svg_number(left) + "\" y=\"" + svg_number(middle - 5) + "\" width=\"" +
              svg_number(kSwatchPx) + "\" height=\"10\" fill=\"" + color + "\" fill-opacity=\"" +
@@ -99,9 +96,9 @@ std::string swatch(const LegendEntry& entry, double left, double middle) {
       return "<path d=\"" + marker_path(entry.shape, left + kSwatchPx / 2, middle, 9) + "\"" +
              marker_paint(entry.shape, entry.color, entry.filled) + "/>";
     case Swatch::kDot:
-      return "<circle cx=\"" + svg_number(left + kSwatchPx / 2) + "\" cy=\"" +
-             svg_number(middle) + "\" r=\"3.5\" fill=\"" + color + "\" fill-opacity=\"" +
-             svg_number(entry.opacity, 2) + "\"/>";
+      return "<circle cx=\"" + svg_number(left + kSwatchPx / 2) + "\" cy=\"" + svg_number(middle) +
+             "\" r=\"3.5\" fill=\"" + color + "\" fill-opacity=\"" + svg_number(entry.opacity, 2) +
+             "\"/>";
   }
   return "";
 }

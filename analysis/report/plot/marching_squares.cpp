@@ -83,7 +83,7 @@ int cell_edges(int above, bool centre_above, std::array<EdgePair, 2>* pairs) {
     case 8:
       (*pairs)[0] = {kLeft, kTop};
       return 1;
-    case 5:  // bottom-left and top-right above
+    case 5:     // bottom-left and top-right above
     case 10: {  // bottom-right and top-left above
       // Cut off the bottom-left and top-right corners, or the bottom-right and top-left ones:
       // the pair the centre does not join.
@@ -123,8 +123,8 @@ std::vector<KeyedSegment> keyed_segments(const GridSamples& grid, double level) 
       std::array<EdgePair, 2> pairs;
       const int count = cell_edges(above, centre >= level, &pairs);
       for (int k = 0; k < count; ++k) {
-        segments.push_back({edge_key(grid, column, row, pairs[k][0]),
-                            edge_key(grid, column, row, pairs[k][1])});
+        segments.push_back(
+            {edge_key(grid, column, row, pairs[k][0]), edge_key(grid, column, row, pairs[k][1])});
       }
     }
   }

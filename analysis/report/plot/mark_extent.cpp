@@ -79,10 +79,19 @@ struct ExtentOf {
   void operator()(const BarMark& m) const {
     include_x(-0.5);
     include_x(static_cast<double>(m.categories.size()) - 0.5);
+    double largest = 0.0;
     for (const double value : m.values) {
       include_y(value);
+      largest = std::isfinite(value) ? std::max(largest, std::abs(value)) : largest;
     }
     include_zero_y();
+    if (m.value_labels) {
+      // Headroom for the value written above the tallest bar (and below the deepest one).
+      for (const double value : m.values) {
+        include_y(y_scale == ScaleKind::kLog ? value * 1.6
+                                             : value + std::copysign(0.1 * largest, value));
+      }
+    }
   }
   void operator()(const CircleMark& m) const {
     include_points({m.cx - m.radius, m.cx + m.radius}, {m.cy - m.radius, m.cy + m.radius});

@@ -19,7 +19,8 @@ struct DataExtent {
 // Counts only values each axis's scale can place (finite, positive on a log scale), and only
 // points whose both coordinates can be placed. Grid maps cover their cells, half a node spacing
 // beyond the outer nodes; bars and histograms include zero on a linear y axis; a bar chart's x
-// covers its categories at 0, 1, ..., n - 1 with half a slot either side.
+// covers its categories at 0, 1, ..., n - 1 with half a slot either side, and its y leaves
+// headroom for value labels.
 DataExtent data_extent(const Figure& figure);
 
 // Whether the figure draws a heat or category map (its axes then fit the data exactly).

@@ -55,8 +55,7 @@ struct ScatterMark {
   std::vector<double> x;
   std::vector<double> y;
   std::vector<int> category;
-  std::vector<Color> category_colors = {okabe_ito(0), okabe_ito(1), okabe_ito(2), okabe_ito(3),
-                                        okabe_ito(4), okabe_ito(5), okabe_ito(6), okabe_ito(7)};
+  std::vector<Color> category_colors = okabe_ito_palette();
   std::vector<std::string> category_labels;  // legend entries, one per category that has one
   Color color = okabe_ito(0);
   std::string label;  // the legend entry when there are no categories
@@ -124,7 +123,7 @@ struct TextMark {
   double dy_px = 0.0;
   Color color = kBlack;
   double size_px = 11.0;
-  bool halo = false;  // a white outline behind the glyphs, for text over a heat map
+  bool halo = false;  // an outline behind the glyphs, for text over a heat map
 };
 
 // Continuous values on a grid, each node painted as the cell around it with viridis. NaN nodes
@@ -146,8 +145,7 @@ struct HeatMapMark {
 struct CategoryMapMark {
   GridSamples grid;
   std::vector<std::string> category_labels;
-  std::vector<Color> category_colors = {okabe_ito(0), okabe_ito(1), okabe_ito(2), okabe_ito(3),
-                                        okabe_ito(4), okabe_ito(5), okabe_ito(6), okabe_ito(7)};
+  std::vector<Color> category_colors = okabe_ito_palette();
 };
 
 // Contour lines of the grid at each level (marching_squares.h), optionally labelled with the
@@ -162,8 +160,8 @@ struct ContourMark {
   std::string label;
 };
 
-using Mark = std::variant<LineMark, StepMark, BandMark, ScatterMark, HistogramMark, BarMark,
-                          CircleMark, MarkerMark, TextMark, HeatMapMark, CategoryMapMark,
-                          ContourMark>;
+using Mark =
+    std::variant<LineMark, StepMark, BandMark, ScatterMark, HistogramMark, BarMark, CircleMark,
+                 MarkerMark, TextMark, HeatMapMark, CategoryMapMark, ContourMark>;
 
 }  // namespace eglider::plot

@@ -99,8 +99,7 @@ std::vector<std::string> format_tick_labels(const std::vector<double>& ticks) {
     return labels;
   }
   int decimals = 0;
-  while (decimals < kMostDigits &&
-         !std::all_of(ticks.begin(), ticks.end(), [&](double tick) {
+  while (decimals < kMostDigits && !std::all_of(ticks.begin(), ticks.end(), [&](double tick) {
            return writes_within(fixed(tick, decimals), tick, tolerance);
          })) {
     ++decimals;

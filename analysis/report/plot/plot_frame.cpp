@@ -15,7 +15,7 @@ namespace eglider::plot {
 namespace {
 
 constexpr double kTickLengthPx = 5.0;
-constexpr double kEdgePx = 10.0;       // figure border to the nearest text
+constexpr double kEdgePx = 10.0;  // figure border to the nearest text
 constexpr double kTickLabelGapPx = 3.0;
 constexpr double kSmallestPlotPx = 40.0;
 

@@ -23,7 +23,7 @@ struct PlotFrame {
   Scale y;  // domain_lo at the bottom edge
   AxisTicks x_ticks;
   AxisTicks y_ticks;
-  bool categorical_x = false;  // ticks at the bar chart's categories, no vertical grid lines
+  bool categorical_x = false;     // ticks at the bar chart's categories, no vertical grid lines
   double right_panel_left = 0.0;  // where the colour bar, then an outside legend, begin
 };
 

@@ -45,8 +45,8 @@ std::string render_grid_lines(const Figure& figure, const PlotFrame& frame) {
 std::string render_axes(const Figure& figure, const PlotFrame& frame) {
   const double bottom = frame.top + frame.height;
   std::string svg = "<g class=\"axes\">";
-  svg += "<rect x=\"" + svg_number(frame.left) + "\" y=\"" + svg_number(frame.top) +
-         "\" width=\"" + svg_number(frame.width) + "\" height=\"" + svg_number(frame.height) +
+  svg += "<rect x=\"" + svg_number(frame.left) + "\" y=\"" + svg_number(frame.top) + "\" width=\"" +
+         svg_number(frame.width) + "\" height=\"" + svg_number(frame.height) +
          "\" fill=\"none\" stroke=\"#000\" stroke-width=\"0.8\"/>";
 
   std::string ticks;

@@ -22,8 +22,8 @@ std::string value_label(double value) {
 }
 
 std::string box(double x0, double x1, double y0, double y1) {
-  return "M" + svg_number(x0) + " " + svg_number(y0) + "V" + svg_number(y1) + "H" +
-         svg_number(x1) + "V" + svg_number(y0) + "Z";
+  return "M" + svg_number(x0) + " " + svg_number(y0) + "V" + svg_number(y1) + "H" + svg_number(x1) +
+         "V" + svg_number(y0) + "Z";
 }
 
 }  // namespace

@@ -80,9 +80,9 @@ std::string render_svg(const Figure& figure) {
     svg += "<desc>" + escape_xml(figure.description) + "</desc>";
   }
   svg += "<rect width=\"" + width + "\" height=\"" + height + "\" fill=\"#fff\"/>";
-  svg += "<defs><clipPath id=\"" + id + "-clip\"><rect x=\"" + svg_number(frame.left) +
-         "\" y=\"" + svg_number(frame.top) + "\" width=\"" + svg_number(frame.width) +
-         "\" height=\"" + svg_number(frame.height) + "\"/></clipPath></defs>";
+  svg += "<defs><clipPath id=\"" + id + "-clip\"><rect x=\"" + svg_number(frame.left) + "\" y=\"" +
+         svg_number(frame.top) + "\" width=\"" + svg_number(frame.width) + "\" height=\"" +
+         svg_number(frame.height) + "\"/></clipPath></defs>";
   svg += render_grid_lines(figure, frame);
   svg += "<g clip-path=\"url(#" + id + "-clip)\">" + marks + "</g>";
   svg += render_axes(figure, frame);

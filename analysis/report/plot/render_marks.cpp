@@ -51,7 +51,10 @@ std::string text_element(double x, double y, const std::string& text, TextAnchor
   }
   svg += " font-size=\"" + svg_number(size_px) + "\"";
   if (halo) {
-    svg += " stroke=\"#fff\" stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
+    // Light text (white contour labels) needs a dark halo; the Rec. 709 luma picks which.
+    const double luma = 0.2126 * color.r + 0.7152 * color.g + 0.0722 * color.b;
+    svg += std::string(" stroke=\"") + (luma > 140.0 ? "#000" : "#fff") +
+           "\" stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
   }
   return svg + ">" + escape_xml(text) + "</text>";
 }

@@ -36,7 +36,8 @@ std::vector<std::vector<PixelPoint>> pixel_runs(const std::vector<double>& x,
                                                 const std::vector<double>& y,
                                                 const PlotFrame& frame, const char* what);
 
-// The text element for a label: escaped, anchored, optionally haloed.
+// The text element for a label: escaped, anchored, optionally haloed (white behind dark text,
+// black behind light text).
 std::string text_element(double x, double y, const std::string& text, TextAnchor anchor,
                          Color color, double size_px, bool halo);
 

@@ -45,14 +45,15 @@ std::string render(const ScatterMark& mark, const PlotFrame& frame) {
     groups.push_back({category, &data});
   }
   // Largest first, so that rare categories are drawn on top.
-  std::stable_sort(groups.begin(), groups.end(),
-                   [](const auto& a, const auto& b) { return a.second->size() > b.second->size(); });
+  std::stable_sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) {
+    return a.second->size() > b.second->size();
+  });
   std::string svg;
   for (const auto& [category, data] : groups) {
     const Color color = mark.category.empty() ? mark.color : mark.category_colors[category];
-    svg += "<path d=\"" + *data + "\" fill=\"none\" stroke=\"" + hex(color) +
-           "\" stroke-width=\"" + svg_number(2 * mark.radius_px) +
-           "\" stroke-linecap=\"round\" stroke-opacity=\"" + svg_number(mark.opacity, 2) + "\"/>";
+    svg += "<path d=\"" + *data + "\" fill=\"none\" stroke=\"" + hex(color) + "\" stroke-width=\"" +
+           svg_number(2 * mark.radius_px) + "\" stroke-linecap=\"round\" stroke-opacity=\"" +
+           svg_number(mark.opacity, 2) + "\"/>";
   }
   return svg;
 }
@@ -104,8 +105,8 @@ std::string render(const CircleMark& mark, const PlotFrame& frame) {
   } else {
     svg += " fill=\"none\"";
   }
-  return svg + " stroke=\"" + hex(mark.stroke) + "\" stroke-width=\"" +
-         svg_number(mark.width_px) + "\"" + dash_attribute(mark.dash, mark.width_px) + "/>";
+  return svg + " stroke=\"" + hex(mark.stroke) + "\" stroke-width=\"" + svg_number(mark.width_px) +
+         "\"" + dash_attribute(mark.dash, mark.width_px) + "/>";
 }
 
 }  // namespace eglider::plot

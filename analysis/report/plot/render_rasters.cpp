@@ -28,8 +28,8 @@ Placement placement(const GridSamples& grid, const PlotFrame& frame, const char*
   const double x1 = to_pixel(frame.x, grid.x_last + half_dx);
   const double y0 = to_pixel(frame.y, grid.y_first - half_dy);
   const double y1 = to_pixel(frame.y, grid.y_last + half_dy);
-  return {std::min(x0, x1), std::min(y0, y1), std::abs(x1 - x0), std::abs(y1 - y0), x0 > x1,
-          y0 > y1};
+  return {std::min(x0, x1),  std::min(y0, y1), std::abs(x1 - x0),
+          std::abs(y1 - y0), x0 > x1,          y0 > y1};
 }
 
 std::string image_element(const Placement& at, const IndexedImage& image) {

@@ -50,9 +50,9 @@ GridSamples scatter_density(const std::vector<double>& x, const std::vector<doub
     throw std::invalid_argument("scatter density: x and y differ in length");
   }
   GridSamples grid{x_first, x_last, y_first, y_last, columns, rows, {}};
-  grid.values.assign(static_cast<std::size_t>(std::max(columns, 0)) *
-                         static_cast<std::size_t>(std::max(rows, 0)),
-                     0.0);
+  grid.values.assign(
+      static_cast<std::size_t>(std::max(columns, 0)) * static_cast<std::size_t>(std::max(rows, 0)),
+      0.0);
   validate_grid(grid, "scatter density");
   const auto nearest = [](double value, double first, double last, int count) {
     return std::round((value - first) / (last - first) * (count - 1));

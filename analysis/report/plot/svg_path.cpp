@@ -65,12 +65,9 @@ std::string marker_path(MarkerShape shape, double x, double y, double size_px) {
   return "";
 }
 
-bool marker_is_stroked(MarkerShape shape) {
-  return shape == MarkerShape::kCross || shape == MarkerShape::kPlus;
-}
-
 std::string marker_paint(MarkerShape shape, Color color, bool filled) {
-  if (marker_is_stroked(shape)) {
+  // A cross and a plus are strokes; the other shapes are outlines to fill.
+  if (shape == MarkerShape::kCross || shape == MarkerShape::kPlus) {
     return " fill=\"none\" stroke=\"" + hex(color) + "\" stroke-width=\"2\"";
   }
   if (filled) {

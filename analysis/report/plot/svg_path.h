@@ -17,9 +17,6 @@ std::string dash_attribute(Dash dash, double width_px);
 // Path data of one marker centred on (x, y), size_px across.
 std::string marker_path(MarkerShape shape, double x, double y, double size_px);
 
-// Whether the shape is drawn as strokes (cross, plus) rather than a filled outline.
-bool marker_is_stroked(MarkerShape shape);
-
 // The fill and stroke attributes of a marker of this shape and colour.
 std::string marker_paint(MarkerShape shape, Color color, bool filled);
 

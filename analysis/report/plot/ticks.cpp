@@ -18,7 +18,7 @@ double power_of_ten(int exponent) {
   return exponent < 0 ? 1.0 / power : power;
 }
 
-// A nice step m * 10^e, m in {1, 2, 5, 10}.
+// A nice step m * 10^e, m in {1, 2, 5}.
 struct NiceStep {
   int mantissa = 1;
   int exponent = 0;
@@ -30,22 +30,6 @@ struct NiceStep {
   }
 };
 
-// Heckbert's nicenum: the nice number closest to x (round) or the smallest one >= x.
-NiceStep nice_number(double x, bool round) {
-  const int exponent = static_cast<int>(std::floor(std::log10(x)));
-  const double fraction = x / power_of_ten(exponent);
-  int mantissa;
-  if (round) {
-    mantissa = fraction < 1.5 ? 1 : fraction < 3.0 ? 2 : fraction < 7.0 ? 5 : 10;
-  } else {
-    mantissa = fraction <= 1.0 ? 1 : fraction <= 2.0 ? 2 : fraction <= 5.0 ? 5 : 10;
-  }
-  if (mantissa == 10) {
-    return {1, exponent + 1};
-  }
-  return {mantissa, exponent};
-}
-
 void validate_range(double lo, double hi, int target) {
   if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) {
     throw std::invalid_argument("ticks: need a finite range with lo < hi");
@@ -55,51 +39,66 @@ void validate_range(double lo, double hi, int target) {
   }
 }
 
-// Heckbert's step: the nice number nearest a nice range's (target - 1)th part.
-NiceStep nice_step(double lo, double hi, int target) {
+NiceStep next_larger(const NiceStep& step) {
+  if (step.mantissa == 1) {
+    return {2, step.exponent};
+  }
+  if (step.mantissa == 2) {
+    return {5, step.exponent};
+  }
+  return {1, step.exponent + 1};
+}
+
+long long first_multiple_from(double lo, const NiceStep& step) {
+  return static_cast<long long>(std::ceil(lo / step.value() - kStepSlack));
+}
+long long last_multiple_to(double hi, const NiceStep& step) {
+  return static_cast<long long>(std::floor(hi / step.value() + kStepSlack));
+}
+long long first_multiple_below(double lo, const NiceStep& step) {
+  return static_cast<long long>(std::floor(lo / step.value() + kStepSlack));
+}
+long long last_multiple_above(double hi, const NiceStep& step) {
+  return static_cast<long long>(std::ceil(hi / step.value() - kStepSlack));
+}
+
+// Of the 1-2-5 steps from a tenth to ten times (hi - lo) / (target - 1), the one for which
+// tick_count(step) comes nearest the target; the smaller step on a tie, since beyond the
+// range's own size every larger step widens it to two or three ticks alike.
+template <typename TickCount>
+NiceStep step_nearest_target(double lo, double hi, int target, TickCount tick_count) {
   validate_range(lo, hi, target);
-  const double range = nice_number(hi - lo, false).value();
-  return nice_number(range / (target - 1), true);
+  const double even_split = (hi - lo) / (target - 1);
+  NiceStep step{1, static_cast<int>(std::floor(std::log10(even_split))) - 1};
+  NiceStep best = step;
+  long long best_miss = -1;
+  for (; step.value() <= even_split * 10; step = next_larger(step)) {
+    const long long miss = std::llabs(tick_count(step) - target);
+    if (best_miss < 0 || miss < best_miss) {
+      best = step;
+      best_miss = miss;
+    }
+  }
+  return best;
 }
 
 }  // namespace
 
 NiceRange nice_range(double lo, double hi, int target) {
-  const NiceStep step = nice_step(lo, hi, target);
-  const auto first = static_cast<long long>(std::floor(lo / step.value() + kStepSlack));
-  const auto last = static_cast<long long>(std::ceil(hi / step.value() - kStepSlack));
-  return {step.multiple(first), step.multiple(last), step.value()};
+  const NiceStep step = step_nearest_target(lo, hi, target, [&](const NiceStep& s) {
+    return last_multiple_above(hi, s) - first_multiple_below(lo, s) + 1;
+  });
+  return {step.multiple(first_multiple_below(lo, step)),
+          step.multiple(last_multiple_above(hi, step)), step.value()};
 }
 
 std::vector<double> linear_ticks(double lo, double hi, int target) {
-  validate_range(lo, hi, target);
-  // Heckbert's step suits his widened range; inside a given range it can leave a single tick
-  // (-192 .. 448 by 500). So try the 1-2-5 steps from a tenth to ten times the step that divides
-  // the range into target - 1 parts, and keep the one whose tick count is nearest the target,
-  // the larger step on a tie.
-  const double raw = (hi - lo) / (target - 1);
-  NiceStep step{1, static_cast<int>(std::floor(std::log10(raw))) - 1};
-  NiceStep best = step;
-  long long best_miss = -1;
-  const auto first_of = [&](const NiceStep& s) {
-    return static_cast<long long>(std::ceil(lo / s.value() - kStepSlack));
-  };
-  const auto last_of = [&](const NiceStep& s) {
-    return static_cast<long long>(std::floor(hi / s.value() + kStepSlack));
-  };
-  while (step.value() <= raw * 10) {
-    const long long miss = std::llabs(last_of(step) - first_of(step) + 1 - target);
-    if (best_miss < 0 || miss <= best_miss) {
-      best = step;
-      best_miss = miss;
-    }
-    step = step.mantissa == 1   ? NiceStep{2, step.exponent}
-           : step.mantissa == 2 ? NiceStep{5, step.exponent}
-                                : NiceStep{1, step.exponent + 1};
-  }
+  const NiceStep step = step_nearest_target(lo, hi, target, [&](const NiceStep& s) {
+    return last_multiple_to(hi, s) - first_multiple_from(lo, s) + 1;
+  });
   std::vector<double> ticks;
-  for (long long k = first_of(best); k <= last_of(best); ++k) {
-    ticks.push_back(best.multiple(k));
+  for (long long k = first_multiple_from(lo, step); k <= last_multiple_to(hi, step); ++k) {
+    ticks.push_back(step.multiple(k));
   }
   return ticks;
 }

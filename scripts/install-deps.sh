@@ -14,7 +14,13 @@ packages=(
   nlohmann-json3-dev
   libfmt-dev
   zlib1g-dev libxml2-utils
+  libboost-dev
 )
+# --browser: also Debian's chromium, for the real-browser test of the HTML report
+# (scripts/browser-check.sh runs this when chromium is missing).
+if [ "${1:-}" = "--browser" ]; then
+  packages+=(chromium)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

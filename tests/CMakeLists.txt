@@ -48,6 +48,7 @@ if(EGLIDER_REPORT_HOST_TEST_SOURCES)
 endif()
 
 add_subdirectory(cli)
+add_subdirectory(browser)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)
 endif()

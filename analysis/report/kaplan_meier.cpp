@@ -40,9 +40,8 @@ KaplanMeierCurve kaplan_meier(const std::vector<double>& time, const std::vector
     throw std::invalid_argument("kaplan_meier: time and event differ in length");
   std::vector<std::size_t> order(time.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return time[a] < time[b];
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return time[a] < time[b]; });
 
   KaplanMeierCurve curve;
   curve.subjects = static_cast<long long>(time.size());
@@ -61,8 +60,8 @@ KaplanMeierCurve kaplan_meier(const std::vector<double>& time, const std::vector
       const double n = static_cast<double>(at_risk);
       const double d = static_cast<double>(events);
       survival *= 1.0 - d / n;
-      greenwood_sum += events < at_risk ? d / (n * (n - d))
-                                         : std::numeric_limits<double>::infinity();
+      greenwood_sum +=
+          events < at_risk ? d / (n * (n - d)) : std::numeric_limits<double>::infinity();
       KaplanMeierStep step;
       step.time = t;
       step.at_risk = at_risk;
@@ -78,15 +77,16 @@ KaplanMeierCurve kaplan_meier(const std::vector<double>& time, const std::vector
     at_risk -= leaving;
   }
   curve.median = first_time_at_or_below(curve.steps, &KaplanMeierStep::survival, 0.5);
-  curve.median_lower = first_time_at_or_below(curve.steps, &KaplanMeierStep::upper, 0.5);
-  curve.median_upper = first_time_at_or_below(curve.steps, &KaplanMeierStep::lower, 0.5);
+  // The lower band reaches 0.5 first: it gives the interval's lower end.
+  curve.median_lower = first_time_at_or_below(curve.steps, &KaplanMeierStep::lower, 0.5);
+  curve.median_upper = first_time_at_or_below(curve.steps, &KaplanMeierStep::upper, 0.5);
   return curve;
 }
 
 KaplanMeierStep survival_at(const KaplanMeierCurve& curve, double t) {
-  const auto after = std::upper_bound(
-      curve.steps.begin(), curve.steps.end(), t,
-      [](double value, const KaplanMeierStep& step) { return value < step.time; });
+  const auto after =
+      std::upper_bound(curve.steps.begin(), curve.steps.end(), t,
+                       [](double value, const KaplanMeierStep& step) { return value < step.time; });
   if (after == curve.steps.begin()) {
     KaplanMeierStep start;
     start.time = t;

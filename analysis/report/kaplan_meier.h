@@ -10,9 +10,9 @@ namespace eglider {
 // The curve at one distinct event time t_j: S(t) = survival on [t_j, t_{j+1}).
 struct KaplanMeierStep {
   double time = 0.0;
-  long long at_risk = 0;  // n_j: subjects whose time is >= t_j (censored at t_j included)
-  long long events = 0;   // d_j: events at exactly t_j
-  double survival = 1.0;  // prod over t_i <= t_j of (1 - d_i / n_i)
+  long long at_risk = 0;            // n_j: subjects whose time is >= t_j (censored at t_j included)
+  long long events = 0;             // d_j: events at exactly t_j
+  double survival = 1.0;            // prod over t_i <= t_j of (1 - d_i / n_i)
   double greenwood_variance = 0.0;  // S^2 sum d_i / (n_i (n_i - d_i)); infinite once S = 0
   double lower = 1.0;               // the band at the confidence of `z`
   double upper = 1.0;
@@ -23,7 +23,7 @@ struct KaplanMeierCurve {
   long long events = 0;
   std::vector<KaplanMeierStep> steps;  // one per distinct event time, ascending; S = 1 before
   // inf { t : S(t) <= 0.5 }, and its interval from the band (Brookmeyer and Crowley 1982):
-  // [inf { t : upper(t) <= 0.5 }, inf { t : lower(t) <= 0.5 }]. Empty: not reached.
+  // [inf { t : lower(t) <= 0.5 }, inf { t : upper(t) <= 0.5 }]. Empty: not reached.
   std::optional<double> median;
   std::optional<double> median_lower;
   std::optional<double> median_upper;
@@ -35,7 +35,8 @@ struct KaplanMeierCurve {
 KaplanMeierCurve kaplan_meier(const std::vector<double>& time, const std::vector<bool>& event,
                               double z = 1.959963984540054);
 
-// S and its band at time t (right-continuous: the step at t_j counts at t_j).
+// The step in force at time t (right-continuous: the step at t_j counts at t_j); before the
+// first event, S = 1 with every subject at risk and `time` = t.
 KaplanMeierStep survival_at(const KaplanMeierCurve& curve, double t);
 
 }  // namespace eglider

@@ -5,11 +5,13 @@
 #include <iostream>
 
 #include "build_info.h"
+#include "host/cli/command_line.h"
 #include "host/cli/compare_command.h"
 #include "host/cli/equilibria_command.h"
 #include "host/cli/field_command.h"
 #include "host/cli/hover_command.h"
 #include "host/cli/propagate_command.h"
+#include "host/cli/report_command.h"
 #include "host/cli/run_command.h"
 #include "host/cli/validate_command.h"
 #include "host/cli/zvc_command.h"
@@ -40,6 +42,10 @@ int run_cli(int argc, char** argv) {
   add_hover_command(app, hover);
   ZvcOptions zvc;
   add_zvc_command(app, zvc);
+  ReportOptions report;
+  add_report_command(app, report);
+  // Results files record how they were made, so a report can show the command to rerun.
+  run.command_line = compare.command_line = quoted_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +70,8 @@ int run_cli(int argc, char** argv) {
       return run_hover_command(hover);
     if (app.got_subcommand("zvc"))
       return run_zvc_command(zvc);
+    if (app.got_subcommand("report"))
+      return run_report_command(report);
   } catch (const InputError& e) {
     std::cerr << "eglider: error: " << e.what() << '\n';
     return kExitBadInput;

@@ -7,9 +7,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "analysis/report/comparison_group.h"
 #include "default_campaign.h"
 #include "host/campaign/campaign_loader.h"
 #include "host/cli/cli.h"
+#include "host/cli/command_line.h"
+#include "host/common/atomic_file.h"
 #include "host/common/errors.h"
 #include "host/engine/campaign_runner.h"
 
@@ -48,6 +51,8 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   cmd->add_option("--texture", o.texture, "GPU field sampling: precise or hardware-linear")
       ->check(CLI::IsMember({"precise", "hardware-linear"}));
   cmd->add_flag("--json", o.json, "Print one JSON object");
+  cmd->add_option("--out", o.out,
+                  "Also write the GPU run's results file with the comparison (/comparison)");
 }
 
 int run_compare_command(const CompareOptions& o) {
@@ -58,6 +63,8 @@ int run_compare_command(const CompareOptions& o) {
   if (!gpu_backend_available(&device)) {
     throw InputError("compare needs a CUDA device and a build with the CUDA backend");
   }
+  if (!o.out.empty())
+    require_writable(o.out);
   RunRequest request;
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
   request.seed = settings.campaign.seed;
@@ -69,11 +76,13 @@ int run_compare_command(const CompareOptions& o) {
   const CampaignRun gpu = run_campaign(settings, request, nullptr);
 
   std::vector<double> position, velocity;
+  std::vector<int> cpu_outcome;
   long long outcome_mismatches = 0;
   for (size_t i = 0; i < cpu.outputs.results.size(); ++i) {
     const SampleResult& a = cpu.outputs.results[i];
     const SampleResult& b = gpu.outputs.results[i];
     outcome_mismatches += a.outcome != b.outcome;
+    cpu_outcome.push_back(static_cast<int>(a.outcome));
     position.push_back(norm(a.final_position_m - b.final_position_m) /
                        std::max(norm(a.final_position_m), 1e-30));
     velocity.push_back(norm(a.final_velocity_m_s - b.final_velocity_m_s));
@@ -101,6 +110,32 @@ int run_compare_command(const CompareOptions& o) {
   json["tolerance"] = {{"median_relative_position", tol.median_relative_position},
                        {"outcome_mismatch_fraction", tol.outcome_mismatch_fraction}};
   json["agree"] = agree;
+  if (!o.out.empty()) {
+    ComparisonRecord record;
+    record.texture_mode = texture_mode_name(request.texture_mode);
+    record.cpu_device = cpu.info.device;
+    record.gpu_device = gpu.info.device;
+    record.cpu_runtime_s = cpu.info.runtime_s;
+    record.gpu_runtime_s = gpu.info.runtime_s;
+    record.position_relative_difference = position;
+    record.velocity_difference_m_s = velocity;
+    record.cpu_outcome = cpu_outcome;
+    record.median_relative_position = median_position;
+    record.max_relative_position = json["position_relative_difference"]["max"].get<double>();
+    record.median_velocity_difference_m_s = median(velocity);
+    record.max_velocity_difference_m_s = json["velocity_difference_m_s"]["max"].get<double>();
+    record.outcome_mismatches = outcome_mismatches;
+    record.tolerance_median_relative_position = tol.median_relative_position;
+    record.tolerance_outcome_mismatch_fraction = tol.outcome_mismatch_fraction;
+    record.agree = agree;
+    write_via_partial(o.out, [&](const std::string& partial) {
+      write_results_file(partial, settings, gpu.field.data.get(), gpu.outputs, gpu.summary,
+                         gpu.info);
+      const h5::Handle file = open_hdf5_for_update(partial);
+      record_command_line(file, o.command_line);
+      write_comparison_group(file, record);
+    });
+  }
   if (o.json) {
     std::cout << json.dump(2) << '\n';
   } else {

@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/basin_map.h"
+#include "analysis/report/report_page.h"
 #include "default_campaign.h"
 #include "host/campaign/campaign_loader.h"
 #include "host/cli/cli.h"
+#include "host/cli/command_line.h"
 #include "host/cli/progress_reporter.h"
 #include "host/common/atomic_file.h"
 #include "host/common/errors.h"
@@ -86,6 +88,8 @@ void add_run_command(CLI::App& app, RunOptions& o) {
       ->check(CLI::Range(1LL, 1000000000LL));
   cmd->add_flag("--json", o.json, "Print the summary as one JSON object");
   cmd->add_flag("--quiet", o.quiet, "No progress output");
+  cmd->add_flag("--no-report", o.no_report,
+                "Do not write the HTML report (and .json) beside the results file");
 }
 
 int run_run_command(const RunOptions& o) {
@@ -117,15 +121,32 @@ int run_run_command(const RunOptions& o) {
   const std::optional<BasinMap> basin =
       settings.basin ? std::optional<BasinMap>(make_basin_map(settings, run.field, run.outputs))
                      : std::nullopt;
-  write_results_file(output, settings, run.field.data.get(), run.outputs, run.summary, run.info,
-                     run.trajectories, basin ? &*basin : nullptr);
+  write_via_partial(output, [&](const std::string& partial) {
+    write_results_file(partial, settings, run.field.data.get(), run.outputs, run.summary, run.info,
+                       run.trajectories, basin ? &*basin : nullptr);
+    record_command_line(open_hdf5_for_update(partial), o.command_line);
+  });
+  // The results are in place before the report starts: a report failure loses nothing.
+  std::optional<std::string> report;
+  bool report_failed = false;
+  if (!o.no_report) {
+    try {
+      report = write_report(output, {}).html_path;
+    } catch (const std::exception& e) {
+      std::cerr << "eglider: error: report not written (results kept in " << output
+                << "): " << e.what() << '\n';
+      report_failed = true;
+    }
+  }
+  const int exit_code = report_failed ? kExitRuntimeFailure : kExitSuccess;
 
   if (o.json) {
     nlohmann::ordered_json json = summary_json(run, output);
+    json["report"] = report ? nlohmann::ordered_json(*report) : nlohmann::ordered_json(nullptr);
     if (basin)
       json["basin"] = basin_json(*basin);
     std::cout << json.dump(2) << '\n';
-    return kExitSuccess;
+    return exit_code;
   }
   const auto& p = run.summary.hold_probability;
   std::cout << fmt::format("campaign  {} ({})\n", settings.campaign.name, settings.source_path)
@@ -142,6 +163,8 @@ int run_run_command(const RunOptions& o) {
             << fmt::format("runtime   {:.3f} s, {:.4g} samples/s\n", run.info.runtime_s,
                            run.summary.samples / std::max(run.info.runtime_s, 1e-9))
             << fmt::format("results   {}\n", output);
+  if (report)
+    std::cout << fmt::format("report    {}\n", *report);
   if (basin) {
     std::cout << fmt::format("basin     {} x {} pixels, {} other equilibria\n", basin->grid.columns,
                              basin->grid.rows, basin->equilibria.size());
@@ -150,7 +173,7 @@ int run_run_command(const RunOptions& o) {
                                basin->counts[k]);
     }
   }
-  return kExitSuccess;
+  return exit_code;
 }
 
 }  // namespace eglider

@@ -17,6 +17,8 @@ struct RunOptions {
   long long trajectory_every = 10;
   bool json = false;
   bool quiet = false;
+  bool no_report = false;    // --no-report: results file only
+  std::string command_line;  // argv, shell-quoted: recorded in the results file
 };
 
 void add_run_command(CLI::App& app, RunOptions& options);

@@ -1,0 +1,36 @@
+#pragma once
+// How the analysis figures draw an equilibrium's stability class, the same in every map and
+// table: a distinct marker shape and colour per class, so the classes read in greyscale too.
+#include <string>
+#include <vector>
+
+#include "analysis/report/plot/figure.h"
+
+namespace eglider {
+
+constexpr int kEquilibriumClassCount = 3;  // 0 stable, 1 gyroscopically_stable, 2 unstable
+
+// A class code read from a file as a number: 0..2, or -1 for anything else (NaN included).
+int class_code(double value);
+
+// "stable", "gyroscopically stable", "unstable"; "unknown" outside 0..2.
+std::string class_display_name(int equilibrium_class);
+
+// One MarkerMark per class with the points of that class, labelled "stable (n)" and so on, all
+// three always present so the legend reads the same on every map. classes[i] belongs to (x[i],
+// y[i]); classes outside 0..2 are left out.
+std::vector<plot::MarkerMark> equilibrium_markers(const std::vector<double>& x,
+                                                  const std::vector<double>& y,
+                                                  const std::vector<int>& classes);
+
+// Sets the figure's height so that its plot area has the data's aspect dy/dx at the figure's
+// width (equal-aspect maps then fill their frame instead of being padded), within
+// [min_px, max_px].
+void fit_height_to_aspect(plot::Figure* figure, double dx, double dy, double min_px = 280.0,
+                          double max_px = 900.0);
+
+// Adds a LineMark's points with a NaN between consecutive points on opposite sides of the body
+// (x changes sign), so a curve along the sub-solar line never runs through the asteroid.
+void break_across_body(std::vector<double>* x, std::vector<double>* y);
+
+}  // namespace eglider

@@ -135,14 +135,6 @@ CurvatureFigure curvature_figure(const HoverFile& f) {
   return out;
 }
 
-nlohmann::ordered_json ranges_json(const std::vector<std::array<double, 2>>& ranges) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const auto& r : ranges) {
-    out.push_back({r[0], r[1]});
-  }
-  return out;
-}
-
 struct HoverOutput {
   std::string html;
   nlohmann::ordered_json numbers;
@@ -205,8 +197,8 @@ HoverOutput hover_output(const std::string& path) {
                  {"points_stable", by_class[0]},
                  {"points_gyroscopically_stable", by_class[1]},
                  {"points_unstable", by_class[2]},
-                 {"stable_ranges_1d_m", ranges_json(ranges_1d)},
-                 {"stable_ranges_3d_m", ranges_json(ranges_3d)},
+                 {"stable_ranges_1d_m", stable_ranges_json(ranges_1d)},
+                 {"stable_ranges_3d_m", stable_ranges_json(ranges_3d)},
                  {"curvature_axis", curvature.log ? "log |d2U/dx2|" : "linear"},
                  {"hover_condition", f.hover_condition},
                  {"potential_convention", f.potential_convention},

@@ -129,4 +129,11 @@ std::vector<std::array<double, 2>> stable_ranges(const std::vector<double>& x_m,
   return stable_ranges_m(rows, three_d);
 }
 
+nlohmann::ordered_json stable_ranges_json(const std::vector<std::array<double, 2>>& ranges) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& r : ranges)
+    out.push_back({r[0], r[1]});
+  return out;
+}
+
 }  // namespace eglider

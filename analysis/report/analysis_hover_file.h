@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/report/analysis_file.h"
 
 namespace eglider {
@@ -44,5 +46,7 @@ bool has_hover_sweeps(hid_t file);
 // three_d: the 3-D class "stable"; otherwise d2U/dx2 > 0.
 std::vector<std::array<double, 2>> stable_ranges(const std::vector<double>& x_m,
                                                  const HoverCurveData& curve, bool three_d);
+// [[x0, x1], ...] for report.json.
+nlohmann::ordered_json stable_ranges_json(const std::vector<std::array<double, 2>>& ranges);
 
 }  // namespace eglider

@@ -74,14 +74,6 @@ SweepFigure sweep_figure(const HoverFile& f, const HoverSweepData& sweep) {
   return out;
 }
 
-nlohmann::ordered_json ranges_json(const std::vector<std::array<double, 2>>& ranges) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const auto& r : ranges) {
-    out.push_back({r[0], r[1]});
-  }
-  return out;
-}
-
 struct SweepOutput {
   std::string html;
   nlohmann::ordered_json numbers;
@@ -112,8 +104,8 @@ SweepOutput sweep_output(const HoverFile& f, const HoverSweepData& sweep) {
                       {"srp_acceleration_m_s2", sweep.srp_acceleration_m_s2[v]},
                       {"qm_normalized_min", lo},
                       {"qm_normalized_max", hi},
-                      {"stable_ranges_1d_m", ranges_json(ranges_1d)},
-                      {"stable_ranges_3d_m", ranges_json(ranges_3d)}});
+                      {"stable_ranges_1d_m", stable_ranges_json(ranges_1d)},
+                      {"stable_ranges_3d_m", stable_ranges_json(ranges_3d)}});
   }
   const std::string what = sweep.name == "radius" ? "spacecraft radius" : "heliocentric distance";
   const std::string column = symbol_of(sweep) + " [" + sweep.unit + "]";

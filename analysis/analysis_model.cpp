@@ -7,17 +7,26 @@
 
 namespace eglider {
 
-AnalysisModel make_analysis_model(const CampaignSettings& settings) {
-  return make_analysis_model(settings, make_campaign_field(settings));
-}
+namespace {
 
-AnalysisModel make_analysis_model(const CampaignSettings& settings, const CampaignField& field) {
+void require_circular_orbit(const CampaignSettings& settings) {
   if (settings.orbit.eccentricity != 0.0)
     throw InputError(fmt::format(
         "{}: orbit.eccentricity = {}: the equilibrium analyses need a circular orbit (the "
         "effective potential U exists only in the autonomous Clohessy-Wiltshire frame); set "
         "orbit.eccentricity = 0",
         settings.source_path, settings.orbit.eccentricity));
+}
+
+}  // namespace
+
+AnalysisModel make_analysis_model(const CampaignSettings& settings) {
+  require_circular_orbit(settings);  // before a field file is loaded or a model generated
+  return make_analysis_model(settings, make_campaign_field(settings));
+}
+
+AnalysisModel make_analysis_model(const CampaignSettings& settings, const CampaignField& field) {
+  require_circular_orbit(settings);
   AnalysisModel model{make_dynamics_model(settings), field, settings.body.radius_m};
   // With e = 0 the full model's frame terms are the CW terms; U is written for CW.
   model.dynamics.frame.kind = FrameModelKind::kClohessyWiltshire;

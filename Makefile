@@ -16,7 +16,7 @@ build: configure
 
 run: build
 	$(BUILD_DIR)/eglider run --out default-results.h5
-	@echo "results: default-results.h5 (HDF5; layout in docs/results-format.md)"
+	@echo "results: default-results.h5 (HDF5; layout in docs/results-format.md), report: default-results.html"
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure --no-tests=error -j $(JOBS)

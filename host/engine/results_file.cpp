@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "host/campaign/campaign_choices.h"
 #include "host/campaign/campaign_loader.h"
 #include "host/campaign/dispersion_targets.h"
 #include "host/common/atomic_file.h"
@@ -117,7 +118,8 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
   h5::write_string_attribute(file, "field", field_json.dump());
 
   h5::Handle campaign = h5::create_group(file, "campaign");
-  h5::write_string_attribute(campaign, "kind", settings.basin ? "basin" : "dispersion");
+  h5::write_string_attribute(
+      campaign, "kind", std::string(choice_name(kCampaignKindChoices, settings.campaign.kind)));
   h5::write_string_attribute(campaign, "description", settings.campaign.description);
   h5::write_string_attribute(campaign, "resolved_json", campaign_to_json(settings).dump(2));
   h5::write_string_attribute(campaign, "source_path", settings.source_path);

@@ -50,16 +50,32 @@ if(NOT EGLIDER_GIT_SHA)
   set(EGLIDER_GIT_SHA "unknown")
 endif()
 
-# The physics core: header-only, shared by the CPU backend and the CUDA kernels.
-add_library(eglider_core INTERFACE)
-target_include_directories(eglider_core INTERFACE ${CMAKE_SOURCE_DIR})
-target_compile_features(eglider_core INTERFACE cxx_std_17)
+# One library per layer, each linked only to the layers below it (docs/architecture.md);
+# scripts/check-layers.cmake fails the build on an #include that points upward.
+function(eglider_add_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>)
+  add_dependencies(${name} eglider_layer_check)
+endfunction()
 
-if(EGLIDER_WITH_CUDA)
-  add_subdirectory(kernels/gpu)
-endif()
+add_custom_target(eglider_layer_check ALL
+                  COMMAND ${CMAKE_COMMAND} -DEGLIDER_SOURCE_DIR=${CMAKE_SOURCE_DIR}
+                          -P ${CMAKE_SOURCE_DIR}/scripts/check-layers.cmake
+                  COMMENT "Checking that every #include points down the layers"
+                  VERBATIM)
+
+add_subdirectory(kernels)
+add_subdirectory(host/base)
+add_subdirectory(fields)
+add_subdirectory(host/model)
+add_subdirectory(host/engine)
+add_subdirectory(analysis)
+add_subdirectory(host/outputs)
 add_subdirectory(analysis/report/plot)
-add_subdirectory(host)
+add_subdirectory(analysis/report)
+add_subdirectory(host/cli)
 option(EGLIDER_BENCH "Build bench/, the benchmark suite (CUDA builds only; bench/run-all.sh)" OFF)
 if(EGLIDER_BENCH AND EGLIDER_WITH_CUDA)
   add_subdirectory(bench)

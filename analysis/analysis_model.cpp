@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 #include "kernels/physics/potential.h"
 
 namespace eglider {

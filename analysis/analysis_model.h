@@ -5,8 +5,8 @@
 #include <array>
 #include <string>
 
-#include "host/campaign/campaign_settings.h"
-#include "host/campaign/model_factory.h"
+#include "host/model/campaign_settings.h"
+#include "host/model/model_factory.h"
 #include "kernels/physics/dynamics.h"
 
 namespace eglider {

@@ -7,9 +7,8 @@
 #include <vector>
 
 #include "analysis/equilibria.h"
-#include "host/campaign/basin_grid.h"
 #include "host/engine/sample_batch.h"
-#include "host/io/hdf5.h"
+#include "host/model/basin_grid.h"
 
 namespace eglider {
 
@@ -45,9 +44,5 @@ BasinClass classify_basin_pixel(const SampleResult& result, Vec3 initial_m, doub
 // campaign's charge-to-mass ratio) to tell captures. `field` is the campaign's, reused.
 BasinMap make_basin_map(const CampaignSettings& settings, const CampaignField& field,
                         const SampleOutputs& outputs);
-
-// Group /basin: class [rows][columns] (uint8, names attribute), hold_time_s, captured_by,
-// axis0_m / axis1_m pixel centres, equilibria; attributes plane, axes, capture_radius_m ...
-void write_basin_group(hid_t file, const BasinMap& map);
 
 }  // namespace eglider

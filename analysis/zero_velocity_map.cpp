@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "host/common/errors.h"
-#include "host/engine/campaign_runner.h"
+#include "host/base/errors.h"
+#include "host/engine/backend_choice.h"
 #include "host/engine/cpu_backend.h"
 
 namespace eglider {
@@ -53,15 +53,6 @@ void evaluate_rows_cpu(const DynamicsModel& dynamics, const Field& field, double
     thread.join();
 }
 
-bool use_gpu(BackendChoice choice, std::string* device) {
-  const bool available = choice != BackendChoice::kCpu && gpu_backend_available(device);
-  if (choice == BackendChoice::kGpu && !available)
-    throw InputError(
-        "--backend gpu: no CUDA device is available (or this build has no CUDA backend); use "
-        "--backend cpu or auto");
-  return available;
-}
-
 void evaluate_gpu(const AnalysisModel& model, const DynamicsModel& dynamics, ZeroVelocityMap* map) {
 #ifdef EGLIDER_HAVE_CUDA
   GpuPotentialMap gpu = std::visit(
@@ -76,7 +67,7 @@ void evaluate_gpu(const AnalysisModel& model, const DynamicsModel& dynamics, Zer
 #else
   (void)model;
   (void)dynamics;
-  (void)map;  // use_gpu never chooses the GPU in a build without one
+  (void)map;  // use_gpu_backend never chooses the GPU in a build without one
 #endif
 }
 
@@ -170,7 +161,7 @@ ZeroVelocityMap compute_zero_velocity_map(const AnalysisModel& model, double cha
   const DynamicsModel dynamics = with_charge_to_mass(model.dynamics, charge_to_mass_C_kg);
 
   std::string gpu_name;
-  const bool gpu = use_gpu(settings.backend, &gpu_name);
+  const bool gpu = use_gpu_backend(settings.backend, &gpu_name);
   const auto start = std::chrono::steady_clock::now();
   if (gpu) {
     evaluate_gpu(model, dynamics, &map);

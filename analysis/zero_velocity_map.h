@@ -9,7 +9,7 @@
 
 #include "analysis/analysis_model.h"
 #include "analysis/equilibria.h"
-#include "host/campaign/campaign_settings.h"
+#include "host/model/campaign_settings.h"
 #include "kernels/gpu/potential_map.h"
 
 namespace eglider {

@@ -13,7 +13,7 @@ else()
 endif()
 
 add_executable(eglider_bench ${EGLIDER_BENCH_SOURCES})
-target_link_libraries(eglider_bench PRIVATE eglider_host eglider_gpu)
+target_link_libraries(eglider_bench PRIVATE eglider_outputs)
 target_include_directories(eglider_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(EGLIDER_BOOST_ODEINT_INCLUDE_DIR)
   target_include_directories(eglider_bench SYSTEM PRIVATE ${EGLIDER_BOOST_ODEINT_INCLUDE_DIR})

@@ -5,16 +5,15 @@
 #include <random>
 #include <thread>
 
-#include "default_campaign.h"
 #include "fields/field_loader.h"
 #include "fields/synthetic/synthetic_registry.h"
-#include "host/campaign/campaign_loader.h"
-#include "host/campaign/model_factory.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/model_factory.h"
 
 namespace eglider::bench {
 
 CampaignSettings default_campaign() {
-  return parse_campaign_toml(kDefaultCampaignToml, "<built-in default>");
+  return parse_campaign_toml(default_campaign_toml(), "<built-in default>");
 }
 
 DynamicsModel default_model() {

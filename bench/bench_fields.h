@@ -5,9 +5,9 @@
 #include <memory>
 #include <vector>
 
-#include "fields/analytic_fields.h"
 #include "fields/field_data.h"
-#include "host/campaign/campaign_settings.h"
+#include "host/model/campaign_settings.h"
+#include "kernels/fields/analytic_fields.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/physics/state.h"
 

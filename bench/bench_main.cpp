@@ -32,7 +32,7 @@
 #include "bench/flop_counts.h"
 #include "bench/gpu_workloads.h"
 #include "bench/peers/odeint_thrust.h"
-#include "host/campaign/model_factory.h"
+#include "host/model/model_factory.h"
 
 #ifndef EGLIDER_BENCH_GIT_SHA
 #define EGLIDER_BENCH_GIT_SHA "unknown"

@@ -9,11 +9,11 @@
 #include <thread>
 #include <utility>
 
-#include "host/campaign/dispersion_plan_factory.h"
-#include "host/campaign/model_factory.h"
 #include "host/engine/cpu_backend.h"
 #include "host/engine/engine_factory.h"
 #include "host/engine/sample_batch.h"
+#include "host/model/dispersion_plan_factory.h"
+#include "host/model/model_factory.h"
 #include "kernels/gpu/gpu_engine.h"
 #include "kernels/gpu/gpu_propagate.h"
 

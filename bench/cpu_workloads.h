@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "fields/analytic_fields.h"
-#include "fields/grid_field.h"
-#include "host/campaign/campaign_settings.h"
+#include "host/model/campaign_settings.h"
 #include "kernels/engine/sample_result.h"
+#include "kernels/fields/analytic_fields.h"
+#include "kernels/fields/grid_field.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/propagate.h"
 

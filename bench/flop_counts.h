@@ -1,8 +1,8 @@
 #pragma once
 // FP64 operations per trajectory step, counted by hand from the source the kernels inline
-// (kernels/integrate/rk4.h, kernels/propagate.h, kernels/physics/*.h, fields/trilinear.h), with
-// an FMA counted as 2 flops (the convention of the FP64 peak, 64 FMA lanes x 2 per SM per clock)
-// and each FP64 sqrt or division counted as the ~8 DFMA/DMUL of its SASS sequence after the
+// (kernels/integrate/rk4.h, kernels/propagate.h, kernels/physics/*.h, kernels/fields/trilinear.h),
+// with an FMA counted as 2 flops (the convention of the FP64 peak, 64 FMA lanes x 2 per SM per
+// clock) and each FP64 sqrt or division counted as the ~8 DFMA/DMUL of its SASS sequence after the
 // MUFU seed. These are estimates; run-all.sh replaces them with Nsight Compute's counts
 // (sm__sass_thread_inst_executed_op_{dadd,dmul,dfma}_pred_on.sum, flops = dadd + dmul + 2 dfma)
 // wherever ncu can read the counters, and summary.md says which one each number used.

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "fields/analytic_fields.h"
-#include "fields/grid_field.h"
+#include "kernels/fields/analytic_fields.h"
+#include "kernels/fields/grid_field.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/propagate.h"
 

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 
 namespace eglider {
 

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "fields/grid_field.h"
-#include "fields/grid_geometry.h"
+#include "kernels/fields/grid_field.h"
+#include "kernels/fields/grid_geometry.h"
 
 namespace eglider {
 

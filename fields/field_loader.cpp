@@ -8,8 +8,8 @@
 #include "fields/formats/csv_import.h"
 #include "fields/formats/native_field_file.h"
 #include "fields/formats/openpmd_import.h"
-#include "host/common/errors.h"
-#include "host/io/hdf5.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
 
 namespace eglider {
 namespace {

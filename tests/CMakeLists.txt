@@ -17,23 +17,23 @@ eglider_add_catch_test(physics_tests SOURCES ${EGLIDER_PHYSICS_TEST_SOURCES}
 
 file(GLOB EGLIDER_CAMPAIGN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp)
 eglider_add_catch_test(campaign_tests SOURCES ${EGLIDER_CAMPAIGN_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_model)
 
 file(GLOB EGLIDER_FIELD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fields/*.cpp)
 eglider_add_catch_test(fields_tests SOURCES ${EGLIDER_FIELD_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_model)
 
 file(GLOB EGLIDER_DISPERSION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dispersion/*.cpp)
 eglider_add_catch_test(dispersion_tests SOURCES ${EGLIDER_DISPERSION_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_engine)
 
 file(GLOB EGLIDER_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 eglider_add_catch_test(engine_tests SOURCES ${EGLIDER_ENGINE_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_outputs)
 
 file(GLOB EGLIDER_ANALYSIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 eglider_add_catch_test(analysis_tests SOURCES ${EGLIDER_ANALYSIS_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_outputs)
 
 # The SVG plotting module alone; zlib to inflate the PNGs it writes.
 file(GLOB EGLIDER_REPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
@@ -44,7 +44,7 @@ file(GLOB EGLIDER_REPORT_HOST_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/report/host/*.cpp)
 if(EGLIDER_REPORT_HOST_TEST_SOURCES)
   eglider_add_catch_test(report_host_tests SOURCES ${EGLIDER_REPORT_HOST_TEST_SOURCES}
-                         LIBRARIES eglider_host)
+                         LIBRARIES eglider_cli)
 endif()
 
 add_subdirectory(cli)

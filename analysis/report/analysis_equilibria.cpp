@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "analysis/report/analysis_file.h"
 #include "analysis/report/analysis_html.h"
 #include "analysis/report/analysis_styles.h"
 #include "analysis/report/plot/plot.h"
 #include "analysis/report/report_html.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
+#include "host/outputs/output_reader.h"
 
 namespace eglider {
 namespace {

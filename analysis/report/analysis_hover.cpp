@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/report/analysis_hover_file.h"
 #include "analysis/report/analysis_html.h"
 #include "analysis/report/analysis_styles.h"
 #include "analysis/report/plot/plot.h"
 #include "analysis/report/report_html.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
+#include "host/outputs/hover_file_reader.h"
 
 namespace eglider {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/report/analysis_file.h"
+#include "host/outputs/output_reader.h"
 
 namespace eglider {
 

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <limits>
 
-#include "analysis/report/analysis_file.h"
 #include "analysis/report/analysis_html.h"
 #include "analysis/report/analysis_styles.h"
 #include "analysis/report/plot/plot.h"
 #include "analysis/report/plot/ticks.h"
 #include "analysis/report/report_html.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
+#include "host/outputs/output_reader.h"
 
 namespace eglider {
 namespace {

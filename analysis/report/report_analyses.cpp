@@ -4,12 +4,12 @@
 
 #include "analysis/report/analysis_basin.h"
 #include "analysis/report/analysis_equilibria.h"
-#include "analysis/report/analysis_file.h"
 #include "analysis/report/analysis_hover.h"
-#include "analysis/report/analysis_hover_file.h"
 #include "analysis/report/analysis_sweeps.h"
 #include "analysis/report/analysis_zvc.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
+#include "host/outputs/hover_file_reader.h"
+#include "host/outputs/output_reader.h"
 
 namespace eglider {
 namespace {

@@ -3,8 +3,8 @@
 // by read_campaign_results. docs/reports.md describes each section and its statistics.
 #include <vector>
 
-#include "analysis/report/report_results_reader.h"
 #include "analysis/report/report_section.h"
+#include "host/outputs/results_file_reader.h"
 
 namespace eglider {
 

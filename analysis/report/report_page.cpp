@@ -7,12 +7,12 @@
 #include "analysis/report/report_analyses.h"
 #include "analysis/report/report_campaign.h"
 #include "analysis/report/report_html.h"
-#include "analysis/report/report_results_reader.h"
 #include "analysis/report/report_style.h"
 #include "build_info.h"
-#include "host/common/atomic_file.h"
-#include "host/common/errors.h"
-#include "host/io/hdf5.h"
+#include "host/base/atomic_file.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
+#include "host/outputs/results_file_reader.h"
 
 namespace eglider {
 namespace {

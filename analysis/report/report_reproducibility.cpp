@@ -3,7 +3,7 @@
 
 #include "analysis/report/report_campaign.h"
 #include "analysis/report/report_html.h"
-#include "host/cli/command_line.h"
+#include "host/base/shell_quote.h"
 
 namespace eglider {
 namespace {

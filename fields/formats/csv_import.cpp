@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include "host/campaign/did_you_mean.h"
-#include "host/common/errors.h"
+#include "host/base/did_you_mean.h"
+#include "host/base/errors.h"
 
 namespace eglider {
 namespace {

@@ -4,10 +4,10 @@
 
 #include <fmt/format.h>
 
-#include "host/common/atomic_file.h"
-#include "host/common/errors.h"
-#include "host/io/hdf5.h"
-#include "host/io/output_header.h"
+#include "host/base/atomic_file.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
+#include "host/base/output_header.h"
 
 namespace eglider {
 namespace {

@@ -11,9 +11,9 @@
 
 #include <fmt/format.h>
 
-#include "host/campaign/did_you_mean.h"
-#include "host/common/errors.h"
-#include "host/io/hdf5.h"
+#include "host/base/did_you_mean.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
 
 namespace eglider {
 namespace {

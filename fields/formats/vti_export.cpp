@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "host/common/atomic_file.h"
+#include "host/base/atomic_file.h"
 
 namespace eglider {
 namespace {

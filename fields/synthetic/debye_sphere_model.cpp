@@ -8,7 +8,7 @@
 #include "fields/synthetic/body_interior.h"
 #include "fields/synthetic/model_parameters.h"
 #include "fields/synthetic/surface_profiles.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 
 namespace eglider {
 

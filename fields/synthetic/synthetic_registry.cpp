@@ -8,8 +8,8 @@
 #include "fields/synthetic/linear_model.h"
 #include "fields/synthetic/pic_like_model.h"
 #include "fields/synthetic/uniform_model.h"
-#include "host/campaign/did_you_mean.h"
-#include "host/common/errors.h"
+#include "host/base/did_you_mean.h"
+#include "host/base/errors.h"
 
 namespace eglider {
 

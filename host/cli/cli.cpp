@@ -5,7 +5,8 @@
 #include <iostream>
 
 #include "build_info.h"
-#include "host/cli/command_line.h"
+#include "host/base/errors.h"
+#include "host/base/shell_quote.h"
 #include "host/cli/compare_command.h"
 #include "host/cli/equilibria_command.h"
 #include "host/cli/field_command.h"
@@ -15,7 +16,6 @@
 #include "host/cli/run_command.h"
 #include "host/cli/validate_command.h"
 #include "host/cli/zvc_command.h"
-#include "host/common/errors.h"
 
 namespace eglider {
 

@@ -7,14 +7,16 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "analysis/report/comparison_group.h"
-#include "default_campaign.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/base/atomic_file.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
+#include "host/base/output_header.h"
+#include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
-#include "host/cli/command_line.h"
-#include "host/common/atomic_file.h"
-#include "host/common/errors.h"
 #include "host/engine/campaign_runner.h"
+#include "host/model/campaign_loader.h"
+#include "host/outputs/comparison_group.h"
+#include "host/outputs/results_file.h"
 
 namespace eglider {
 namespace {
@@ -56,9 +58,7 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
 }
 
 int run_compare_command(const CompareOptions& o) {
-  const CampaignSettings settings =
-      o.campaign_path.empty() ? parse_campaign_toml(kDefaultCampaignToml, "<built-in default>")
-                              : load_campaign_file(o.campaign_path);
+  const CampaignSettings settings = load_campaign_or_default(o.campaign_path);
   std::string device;
   if (!gpu_backend_available(&device)) {
     throw InputError("compare needs a CUDA device and a build with the CUDA backend");
@@ -131,7 +131,7 @@ int run_compare_command(const CompareOptions& o) {
     write_via_partial(o.out, [&](const std::string& partial) {
       write_results_file(partial, settings, gpu.field.data.get(), gpu.outputs, gpu.summary,
                          gpu.info);
-      const h5::Handle file = open_hdf5_for_update(partial);
+      const h5::Handle file = h5::open_file_update(partial);
       record_command_line(file, o.command_line);
       write_comparison_group(file, record);
     });

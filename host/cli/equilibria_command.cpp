@@ -10,13 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/equilibria.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/base/atomic_file.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
+#include "host/base/output_header.h"
 #include "host/cli/cli.h"
-#include "host/common/atomic_file.h"
-#include "host/common/errors.h"
-#include "host/io/hdf5.h"
-#include "host/io/output_header.h"
-#include "host/propagation/field_description.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/field_description.h"
 
 namespace eglider {
 namespace {

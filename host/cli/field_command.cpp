@@ -13,8 +13,8 @@
 #include "fields/formats/vti_export.h"
 #include "fields/synthetic/synthetic_grid.h"
 #include "fields/synthetic/synthetic_registry.h"
+#include "host/base/errors.h"
 #include "host/cli/cli.h"
-#include "host/common/errors.h"
 
 namespace eglider {
 namespace {

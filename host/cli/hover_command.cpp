@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "host/campaign/campaign_loader.h"
-#include "host/campaign/did_you_mean.h"
+#include "host/base/did_you_mean.h"
+#include "host/base/errors.h"
 #include "host/cli/cli.h"
-#include "host/cli/hover_output.h"
-#include "host/common/errors.h"
+#include "host/model/campaign_loader.h"
+#include "host/outputs/hover_file.h"
 
 namespace eglider {
 namespace {

@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "build_info.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/base/atomic_file.h"
 #include "host/cli/cli.h"
-#include "host/common/atomic_file.h"
-#include "host/propagation/field_description.h"
-#include "host/propagation/nominal_propagation.h"
-#include "host/propagation/outcome_names.h"
+#include "host/engine/nominal_propagation.h"
+#include "host/engine/outcome_names.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/field_description.h"
 
 namespace eglider {
 namespace {

@@ -8,15 +8,18 @@
 
 #include "analysis/basin_map.h"
 #include "analysis/report/report_page.h"
-#include "default_campaign.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/base/atomic_file.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
+#include "host/base/output_header.h"
+#include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
-#include "host/cli/command_line.h"
 #include "host/cli/progress_reporter.h"
-#include "host/common/atomic_file.h"
-#include "host/common/errors.h"
 #include "host/engine/campaign_runner.h"
-#include "host/propagation/field_description.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/field_description.h"
+#include "host/outputs/basin_group.h"
+#include "host/outputs/results_file.h"
 
 namespace eglider {
 namespace {
@@ -93,9 +96,7 @@ void add_run_command(CLI::App& app, RunOptions& o) {
 }
 
 int run_run_command(const RunOptions& o) {
-  CampaignSettings settings = o.campaign_path.empty()
-                                  ? parse_campaign_toml(kDefaultCampaignToml, "<built-in default>")
-                                  : load_campaign_file(o.campaign_path);
+  CampaignSettings settings = load_campaign_or_default(o.campaign_path);
   RunRequest request;
   request.backend = backend_of(o.backend, settings.campaign.backend);
   if (settings.basin && o.samples > 0) {
@@ -123,8 +124,11 @@ int run_run_command(const RunOptions& o) {
                      : std::nullopt;
   write_via_partial(output, [&](const std::string& partial) {
     write_results_file(partial, settings, run.field.data.get(), run.outputs, run.summary, run.info,
-                       run.trajectories, basin ? &*basin : nullptr);
-    record_command_line(open_hdf5_for_update(partial), o.command_line);
+                       run.trajectories);
+    const h5::Handle file = h5::open_file_update(partial);
+    record_command_line(file, o.command_line);
+    if (basin)
+      write_basin_group(file, *basin);
   });
   // The results are in place before the report starts: a report failure loses nothing.
   std::optional<std::string> report;

@@ -3,9 +3,9 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "host/campaign/campaign_loader.h"
-#include "host/campaign/model_factory.h"
 #include "host/cli/cli.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/model_factory.h"
 
 namespace eglider {
 

@@ -12,11 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/zero_velocity_map.h"
-#include "analysis/zero_velocity_map_file.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/base/errors.h"
 #include "host/cli/cli.h"
-#include "host/common/errors.h"
-#include "host/propagation/field_description.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/field_description.h"
+#include "host/outputs/zvc_file.h"
 
 namespace eglider {
 namespace {

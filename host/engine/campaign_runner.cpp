@@ -5,11 +5,12 @@
 
 #include <fmt/format.h>
 
-#include "host/campaign/dispersion_plan_factory.h"
-#include "host/campaign/model_factory.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
+#include "host/engine/backend_choice.h"
 #include "host/engine/cpu_backend.h"
 #include "host/engine/engine_factory.h"
+#include "host/model/dispersion_plan_factory.h"
+#include "host/model/model_factory.h"
 #ifdef EGLIDER_HAVE_CUDA
 #include "kernels/gpu/gpu_engine.h"
 #include "kernels/gpu/gpu_propagate.h"
@@ -17,28 +18,10 @@
 
 namespace eglider {
 
-bool gpu_backend_available(std::string* name) {
-#ifdef EGLIDER_HAVE_CUDA
-  GpuDevice device{};
-  if (!find_gpu_device(&device))
-    return false;
-  *name = device.name;
-  return true;
-#else
-  (void)name;
-  return false;
-#endif
-}
-
 CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& request,
                          const ProgressCallback& progress) {
   std::string gpu_name;
-  const bool have_gpu = request.backend != BackendChoice::kCpu && gpu_backend_available(&gpu_name);
-  if (request.backend == BackendChoice::kGpu && !have_gpu) {
-    throw InputError(
-        "--backend gpu: no CUDA device is available (or this build has no CUDA backend); use "
-        "--backend cpu or auto");
-  }
+  const bool have_gpu = use_gpu_backend(request.backend, &gpu_name);
   const EngineSettings engine = make_engine_settings(settings);
   const CampaignField field = make_campaign_field(settings);
   const DispersionPlan plan = make_dispersion_plan(settings, request.samples, request.seed);

@@ -4,15 +4,22 @@
 #include <string>
 
 #include "fields/field_data.h"
-#include "host/campaign/campaign_settings.h"
-#include "host/campaign/model_factory.h"
 #include "host/engine/outcome_statistics.h"
-#include "host/engine/results_file.h"
 #include "host/engine/sample_batch.h"
 #include "host/engine/sample_trajectories.h"
+#include "host/model/campaign_settings.h"
+#include "host/model/model_factory.h"
 #include "kernels/gpu/gpu_field.h"
+#include "kernels/gpu/gpu_probe.h"
 
 namespace eglider {
+
+struct RunInfo {
+  std::string backend;  // "cpu" or "gpu"
+  std::string device;   // "NVIDIA H100 80GB HBM3" or "CPU, 16 threads"
+  double runtime_s;
+  unsigned long long seed;
+};
 
 struct RunRequest {
   BackendChoice backend = BackendChoice::kAuto;
@@ -32,9 +39,6 @@ struct CampaignRun {
   CampaignField field;  // the sampler the samples ran through, and its data
   std::vector<SampleTrajectory> trajectories;
 };
-
-// True when this build has the CUDA backend and a device is present; `name` gets its name.
-bool gpu_backend_available(std::string* name);
 
 // Throws InputError when the GPU backend is asked for and is not available.
 CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& request,

@@ -2,8 +2,8 @@
 // The CPU backend: the shared run_sample over all cores. Threads take chunks of sample indices
 // from a shared counter and write each sample's own slot, so results do not depend on the
 // thread count or on scheduling.
-#include "host/campaign/model_factory.h"
 #include "host/engine/sample_batch.h"
+#include "host/model/model_factory.h"
 #include "kernels/engine/engine_settings.h"
 
 namespace eglider {

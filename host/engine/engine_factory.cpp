@@ -1,6 +1,6 @@
 #include "host/engine/engine_factory.h"
 
-#include "host/campaign/model_factory.h"
+#include "host/model/model_factory.h"
 
 namespace eglider {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Settings -> engine: the plain-data EngineSettings every backend runs from.
-#include "host/campaign/campaign_settings.h"
+#include "host/model/campaign_settings.h"
 #include "kernels/engine/engine_settings.h"
 
 namespace eglider {

@@ -4,8 +4,8 @@
 // samples to the CPU-GPU tolerance of docs/results-format.md.
 #include <vector>
 
-#include "host/campaign/model_factory.h"
 #include "host/engine/sample_batch.h"
+#include "host/model/model_factory.h"
 #include "kernels/engine/engine_settings.h"
 
 namespace eglider {

@@ -1,14 +1,14 @@
 #pragma once
 // The dispersions of a campaign as one fixed-size POD: trivially copyable to the device (by
 // value or cudaMemcpy), no pointers, so the list values travel inside it. Built on the host by
-// make_dispersion_plan (host/campaign/dispersion_plan_factory.h); drawn by draw_sample
+// make_dispersion_plan (host/model/dispersion_plan_factory.h); drawn by draw_sample
 // (draw_sample.h).
 #include "kernels/physics/hd.h"
 
 namespace eglider {
 
 // The settings a dispersion may vary, in the order of dispersion_targets()
-// (host/campaign/dispersion_targets.cpp); the value is also the target's random stream and its
+// (host/model/dispersion_targets.cpp); the value is also the target's random stream and its
 // bit in SampleDraws::dispersed_mask. (Named ...Id: eglider::DispersionTarget is the host's
 // name-and-dimension record.)
 enum class DispersionTargetId : int {

@@ -5,11 +5,11 @@
 #include <memory>
 #include <variant>
 
-#include "fields/analytic_fields.h"
-#include "fields/grid_field.h"
 #include "kernels/dispersion/dispersion_plan.h"
 #include "kernels/engine/engine_settings.h"
 #include "kernels/engine/sample_result.h"
+#include "kernels/fields/analytic_fields.h"
+#include "kernels/fields/grid_field.h"
 #include "kernels/gpu/gpu_field.h"
 
 namespace eglider {

@@ -3,8 +3,8 @@
 // {E_x, E_y, E_z, phi}. Includes no CUDA headers.
 #include <vector>
 
-#include "fields/grid_field.h"
-#include "fields/trilinear.h"
+#include "kernels/fields/grid_field.h"
+#include "kernels/fields/trilinear.h"
 
 namespace eglider {
 

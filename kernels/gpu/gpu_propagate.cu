@@ -40,18 +40,6 @@ std::vector<Result> launch(const DynamicsModel& model, const Field& field,
 
 }  // namespace
 
-bool find_gpu_device(GpuDevice* device) {
-  int count = 0;
-  if (cudaGetDeviceCount(&count) != cudaSuccess || count == 0) {
-    cudaGetLastError();  // clear the sticky "no device" status
-    return false;
-  }
-  cudaDeviceProp prop{};
-  EGLIDER_CUDA_CHECK(cudaGetDeviceProperties(&prop, 0));
-  *device = {0, prop.name, prop.major, prop.minor};
-  return true;
-}
-
 std::vector<Result> propagate_batch_gpu(const DynamicsModel& model, const UniformField& field,
                                         const PropagationSettings& settings,
                                         const std::vector<TranslationalState>& initial_states) {

@@ -3,23 +3,14 @@
 #include <string>
 #include <vector>
 
-#include "fields/analytic_fields.h"
-#include "fields/grid_field.h"
+#include "kernels/fields/analytic_fields.h"
+#include "kernels/fields/grid_field.h"
 #include "kernels/gpu/gpu_field.h"
+#include "kernels/gpu/gpu_probe.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/propagate.h"
 
 namespace eglider {
-
-struct GpuDevice {
-  int index;
-  std::string name;
-  int compute_capability_major;
-  int compute_capability_minor;
-};
-
-// The first CUDA device, or nothing (no driver, no device) without throwing.
-bool find_gpu_device(GpuDevice* device);
 
 // Propagates every initial state with the shared loop body, one thread per state.
 std::vector<PropagationResult<kTranslationalStateSize>> propagate_batch_gpu(

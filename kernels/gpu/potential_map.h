@@ -5,8 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include "fields/analytic_fields.h"
-#include "fields/grid_field.h"
+#include "kernels/fields/analytic_fields.h"
+#include "kernels/fields/grid_field.h"
 #include "kernels/physics/potential.h"
 
 namespace eglider {

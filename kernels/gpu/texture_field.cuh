@@ -4,8 +4,8 @@
 // dynamics with the field read through the texture unit.
 #include <cuda_runtime.h>
 
-#include "fields/grid_geometry.h"
-#include "fields/trilinear.h"
+#include "kernels/fields/grid_geometry.h"
+#include "kernels/fields/trilinear.h"
 #include "kernels/gpu/gpu_field.h"
 
 namespace eglider {

@@ -1,7 +1,7 @@
 #pragma once
 // Translational equations of motion in RIC: frame terms + gravity + SRP + Q E / M. The model is
 // plain data; the field is a template parameter so each backend passes its own sampler.
-#include "fields/analytic_fields.h"
+#include "kernels/fields/analytic_fields.h"
 #include "kernels/physics/gravity.h"
 #include "kernels/physics/hd.h"
 #include "kernels/physics/orbit.h"

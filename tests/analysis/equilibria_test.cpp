@@ -10,7 +10,7 @@
 
 #include "analysis/equilibria.h"
 #include "fields/synthetic/synthetic_registry.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "analysis/hover_curve.h"
-#include "host/campaign/campaign_loader.h"
-#include "host/cli/hover_output.h"
-#include "host/io/hdf5.h"
+#include "host/base/hdf5.h"
+#include "host/model/campaign_loader.h"
+#include "host/outputs/hover_file.h"
 #include "kernels/physics/constants.h"
 #include "tests/support/temp_dir.h"
 

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "analysis/zero_velocity_map.h"
-#include "analysis/zero_velocity_map_file.h"
-#include "host/campaign/campaign_loader.h"
-#include "host/io/hdf5.h"
+#include "host/base/hdf5.h"
+#include "host/model/campaign_loader.h"
+#include "host/outputs/zvc_file.h"
 #include "kernels/physics/constants.h"
 #include "tests/support/temp_dir.h"
 

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "host/campaign/campaign_loader.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {

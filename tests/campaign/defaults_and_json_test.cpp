@@ -1,7 +1,7 @@
 // What the loader fills in when a file says nothing, and what campaign_to_json writes back.
 #include <catch2/catch.hpp>
 
-#include "host/campaign/campaign_loader.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {

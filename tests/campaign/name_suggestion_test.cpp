@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "host/campaign/did_you_mean.h"
+#include "host/base/did_you_mean.h"
 
 namespace eglider {
 namespace {

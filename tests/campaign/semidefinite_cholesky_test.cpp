@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "host/campaign/semidefinite_cholesky.h"
+#include "host/model/semidefinite_cholesky.h"
 
 namespace eglider {
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "host/campaign/campaign_loader.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {

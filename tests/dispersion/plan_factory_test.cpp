@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "host/campaign/campaign_loader.h"
-#include "host/campaign/dispersion_plan_factory.h"
-#include "host/campaign/dispersion_targets.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/dispersion_plan_factory.h"
+#include "host/model/dispersion_targets.h"
 
 namespace eglider {
 namespace {

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "analysis/basin_map.h"
-#include "host/campaign/campaign_loader.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 #include "host/engine/campaign_runner.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {

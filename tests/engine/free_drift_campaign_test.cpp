@@ -5,12 +5,12 @@
 #include <cmath>
 #include <cstring>
 
-#include "host/campaign/campaign_loader.h"
-#include "host/campaign/dispersion_plan_factory.h"
-#include "host/campaign/model_factory.h"
 #include "host/engine/campaign_runner.h"
 #include "host/engine/cpu_backend.h"
 #include "host/engine/engine_factory.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/dispersion_plan_factory.h"
+#include "host/model/model_factory.h"
 
 namespace eglider {
 namespace {

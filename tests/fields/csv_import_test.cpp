@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "fields/formats/csv_import.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "fields/formats/native_field_file.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 
 namespace eglider {
 namespace {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "fields/formats/openpmd_import.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {

@@ -7,7 +7,7 @@
 #include "fields/synthetic/pic_like_model.h"
 #include "fields/synthetic/synthetic_grid.h"
 #include "fields/synthetic/synthetic_registry.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 
 namespace eglider {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "fields/synthetic/synthetic_registry.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 
 namespace eglider {
 namespace {

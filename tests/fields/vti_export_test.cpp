@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fields/formats/vti_export.h"
-#include "host/common/errors.h"
+#include "host/base/errors.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {

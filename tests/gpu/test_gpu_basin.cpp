@@ -7,16 +7,15 @@
 #include <cstring>
 
 #include "analysis/basin_map.h"
-#include "default_campaign.h"
-#include "host/campaign/campaign_loader.h"
 #include "host/engine/campaign_runner.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {
 
 TEST_CASE("GPU basin map reproduces the CPU basin map", "[gpu][basin]") {
   // campaigns/basin-default.toml at 64 x 64: the default campaign as a basin of its point.
-  CampaignSettings settings = parse_campaign_toml(kDefaultCampaignToml, "default");
+  CampaignSettings settings = parse_campaign_toml(default_campaign_toml(), "default");
   settings.campaign.kind = CampaignKind::kBasin;
   settings.dispersions.clear();
   settings.basin = BasinSection{

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "host/campaign/campaign_loader.h"
-#include "host/campaign/dispersion_plan_factory.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/dispersion_plan_factory.h"
 #include "kernels/dispersion/draw_sample.h"
 #include "kernels/gpu/gpu_dispersion.h"
 

@@ -10,15 +10,14 @@
 #include <cstring>
 #include <vector>
 
-#include "default_campaign.h"
-#include "host/campaign/campaign_loader.h"
 #include "host/engine/campaign_runner.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {
 
 TEST_CASE("GPU campaign backend reproduces the CPU backend on the default campaign", "[gpu]") {
-  const CampaignSettings settings = parse_campaign_toml(kDefaultCampaignToml, "default");
+  const CampaignSettings settings = parse_campaign_toml(default_campaign_toml(), "default");
   RunRequest request;
   request.samples = 4000;
   request.seed = 11;

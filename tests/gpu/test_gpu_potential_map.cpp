@@ -11,7 +11,7 @@
 #include <string>
 
 #include "analysis/zero_velocity_map.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "fields/analytic_fields.h"
+#include "kernels/fields/analytic_fields.h"
 #include "kernels/physics/constants.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/physics/state.h"

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "analysis/report/report_analyses.h"
-#include "host/common/errors.h"
-#include "host/io/hdf5.h"
-#include "host/io/output_header.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
+#include "host/base/output_header.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {

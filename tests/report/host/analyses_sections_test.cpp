@@ -15,11 +15,11 @@
 
 #include "analysis/report/report_analyses.h"
 #include "analysis/report/report_page.h"
+#include "host/base/hdf5.h"
 #include "host/cli/equilibria_command.h"
 #include "host/cli/hover_command.h"
 #include "host/cli/run_command.h"
 #include "host/cli/zvc_command.h"
-#include "host/io/hdf5.h"
 #include "tests/report/xml_check.h"
 #include "tests/support/temp_dir.h"
 

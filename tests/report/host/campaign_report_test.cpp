@@ -11,15 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/report/comparison_group.h"
 #include "analysis/report/report_page.h"
-#include "host/campaign/campaign_loader.h"
+#include "host/base/errors.h"
+#include "host/base/hdf5.h"
+#include "host/base/output_header.h"
+#include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
-#include "host/cli/command_line.h"
-#include "host/common/errors.h"
 #include "host/engine/campaign_runner.h"
-#include "host/engine/results_file.h"
-#include "host/io/hdf5.h"
+#include "host/model/campaign_loader.h"
+#include "host/outputs/comparison_group.h"
+#include "host/outputs/results_file.h"
 #include "tests/report/xml_check.h"
 #include "tests/support/temp_dir.h"
 
@@ -88,7 +89,7 @@ CampaignRun run_to_file(const std::string& toml, long long samples, const std::s
   request.seed = settings.campaign.seed;
   CampaignRun run = run_campaign(settings, request, nullptr);
   write_results_file(path, settings, run.field.data.get(), run.outputs, run.summary, run.info);
-  record_command_line(open_hdf5_for_update(path), "eglider run 'report test.toml'");
+  record_command_line(h5::open_file_update(path), "eglider run 'report test.toml'");
   return run;
 }
 
@@ -111,7 +112,7 @@ void add_comparison(const std::string& path, const CampaignRun& run) {
   record.tolerance_median_relative_position = 1e-6;
   record.tolerance_outcome_mismatch_fraction = 0.005;
   record.agree = true;
-  write_comparison_group(open_hdf5_for_update(path), record);
+  write_comparison_group(h5::open_file_update(path), record);
 }
 
 std::string lower(std::string text) {

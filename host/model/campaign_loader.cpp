@@ -1,0 +1,548 @@
+#include "host/model/campaign_loader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "host/base/errors.h"
+#include "host/model/campaign_choices.h"
+#include "host/model/dispersion_parser.h"
+#include "host/model/toml_reader.h"
+
+namespace eglider {
+namespace {
+
+constexpr long long kMaxSamples = 10'000'000'000LL;
+constexpr double kCoefficientSumTolerance = 1e-9;
+
+const std::vector<KeySpec> kSectionKeys{
+    {"campaign", ""}, {"body", ""},       {"orbit", ""},   {"spacecraft", ""},
+    {"sun", ""},      {"field", ""},      {"initial", ""}, {"propagation", ""},
+    {"hold", ""},     {"dispersion", ""}, {"basin", ""},
+};
+const std::vector<KeySpec> kCampaignKeys{
+    {"name", "campaign name"},
+    {"description", "free text: what the campaign studies, how its point was chosen"},
+    {"kind", "dispersion or basin"},
+    {"samples", "number of Monte Carlo samples"},
+    {"seed", "random seed"},
+    {"backend", "auto, gpu or cpu"},
+};
+const std::vector<KeySpec> kBodyKeys{
+    {"mu", "gravitational parameter, m^3/s^2"},
+    {"radius", "body radius, m"},
+    {"gravity", "gravity model"},
+};
+const std::vector<KeySpec> kOrbitKeys{
+    {"model", "cw or full"},
+    {"semi_major_axis_au", "heliocentric semi-major axis, AU"},
+    {"eccentricity", "heliocentric eccentricity"},
+    {"period_days", "heliocentric orbit period, days"},
+    {"true_anomaly0_deg", "initial true anomaly, deg"},
+};
+const std::vector<KeySpec> kSpacecraftKeys{
+    {"mass", "spacecraft mass, kg"},
+    {"radius", "spacecraft radius, m"},
+    {"charge", "spacecraft charge, C"},
+    {"charge_to_mass", "charge-to-mass ratio, C/kg"},
+    {"srp", "none or cannonball"},
+    {"c_abs", "absorbed fraction of sunlight, needed for srp = \"cannonball\""},
+    {"c_spec", "specularly reflected fraction, needed for srp = \"cannonball\""},
+    {"c_diff", "diffusely reflected fraction, needed for srp = \"cannonball\""},
+};
+const std::vector<KeySpec> kSunKeys{
+    {"flux_1au", "solar flux at 1 AU, W/m^2"},
+    {"shadow", "none, cylindrical or conical"},
+};
+const std::vector<KeySpec> kFieldKeys{
+    {"source", "none, uniform, file or synthetic"},
+    {"uniform", "[Ex, Ey, Ez] in V/m, needed for source = \"uniform\""},
+    {"file", "field file path, needed for source = \"file\""},
+    {"model", "synthetic field model name, needed for source = \"synthetic\""},
+    {"outside", "zero or error"},
+    {"scale", "factor on E and phi"},
+    {"symmetry", "none, mirror-y, mirror-z or quarter-yz (source = \"file\")"},
+    {"body_center_grid", "[x, y, z] body centre in the file's grid coordinates, m"},
+    {"parameters", "table of synthetic model parameters"},
+    {"grid", "study or full (source = \"synthetic\")"},
+    {"grid_extent", "[x0, x1, y0, y1, z0, z1] in RIC, m (grid = \"full\")"},
+    {"grid_spacing", "node spacing, m (grid = \"full\")"},
+};
+const std::vector<KeySpec> kInitialKeys{
+    {"position", "initial position [x, y, z] in RIC, m"},
+    {"velocity", "initial velocity [vx, vy, vz] in RIC, m/s"},
+};
+const std::vector<KeySpec> kPropagationKeys{
+    {"integrator", "rk4 or dopri5"},
+    {"step", "step, s"},
+    {"duration", "propagated time span, s"},
+    {"rtol", "relative tolerance"},
+    {"atol", "absolute tolerance"},
+    {"min_step", "smallest dopri5 step, s"},
+    {"max_step", "largest dopri5 step, s"},
+    {"max_steps", "step limit"},
+    {"escape_distance", "escape distance from the body centre, m"},
+    {"event_tolerance", "event time tolerance, s"},
+};
+const std::vector<KeySpec> kHoldKeys{
+    {"center", "hold-sphere centre [x, y, z] in RIC, m"},
+    {"radius", "hold-sphere radius, m"},
+};
+
+const std::vector<KeySpec> kBasinKeys{
+    {"plane", "xy, xz or yz"},
+    {"center", "map centre [x, y, z] in RIC, m (default: hold.center)"},
+    {"half_width", "[a, b] half widths along the plane's two axes, m"},
+    {"resolution", "[na, nb] pixels along the plane's two axes"},
+    {"capture_radius", "distance to another equilibrium that counts as captured, m"},
+};
+constexpr int kMaxBasinPixelsPerAxis = 8192;
+
+struct SectionReaders {
+  TomlTableReader campaign, body, orbit, spacecraft, sun, field, initial, propagation, hold, basin;
+  const toml::array* dispersions;
+};
+
+TomlTableReader section_reader(const TomlTableReader& root, std::string_view name,
+                               const std::vector<KeySpec>& keys) {
+  return TomlTableReader(root.table(name), std::string(name), fmt::format("keys in [{}]", name),
+                         root.source(), keys);
+}
+
+// Every table's keys are checked before any value, so a misspelt key is reported as such rather
+// than as the required key it was meant to be.
+SectionReaders open_sections(const toml::table& root_table, const std::string& source) {
+  const TomlTableReader root(&root_table, "", "sections", source, kSectionKeys, "section");
+  return SectionReaders{section_reader(root, "campaign", kCampaignKeys),
+                        section_reader(root, "body", kBodyKeys),
+                        section_reader(root, "orbit", kOrbitKeys),
+                        section_reader(root, "spacecraft", kSpacecraftKeys),
+                        section_reader(root, "sun", kSunKeys),
+                        section_reader(root, "field", kFieldKeys),
+                        section_reader(root, "initial", kInitialKeys),
+                        section_reader(root, "propagation", kPropagationKeys),
+                        section_reader(root, "hold", kHoldKeys),
+                        section_reader(root, "basin", kBasinKeys),
+                        root.array_of_tables("dispersion")};
+}
+
+template <class Enum, std::size_t N>
+Enum read_choice(const TomlTableReader& r, std::string_view key, const ChoiceTable<Enum, N>& table,
+                 Enum fallback) {
+  const std::optional<std::size_t> index = r.choice(key, choice_names(table));
+  return index ? table[*index].value : fallback;
+}
+
+void check_positive(const TomlTableReader& r, std::string_view key, double value,
+                    std::string_view unit) {
+  r.check(value > 0.0, key, value, fmt::format("must be > 0 {}", unit));
+}
+
+void check_fraction(const TomlTableReader& r, std::string_view key, double value) {
+  r.check(value >= 0.0 && value <= 1.0, key, value, "must be >= 0 and <= 1");
+}
+
+double norm(const std::array<double, 3>& v) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+CampaignSection parse_campaign(const TomlTableReader& r) {
+  CampaignSection c;
+  c.name = r.string("name").value_or("unnamed");
+  c.description = r.string("description").value_or("");
+  c.kind = read_choice(r, "kind", kCampaignKindChoices, CampaignKind::kDispersion);
+  if (c.kind == CampaignKind::kBasin && r.has("samples")) {
+    r.fail("samples",
+           "not used with campaign.kind = \"basin\": the map runs one sample per pixel of "
+           "basin.resolution");
+  }
+  c.samples = r.integer("samples").value_or(1000);
+  r.check(c.samples >= 1 && c.samples <= kMaxSamples, "samples", static_cast<double>(c.samples),
+          fmt::format("must be an integer from 1 to {}", kMaxSamples));
+  const long long seed = r.integer("seed").value_or(1);
+  r.check(seed >= 0, "seed", static_cast<double>(seed), "must be an integer >= 0");
+  c.seed = static_cast<unsigned long long>(seed);
+  c.backend = read_choice(r, "backend", kBackendChoices, BackendChoice::kAuto);
+  return c;
+}
+
+BodySection parse_body(const TomlTableReader& r) {
+  BodySection b;
+  b.mu_m3_s2 = r.required_number("mu");
+  check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
+  b.radius_m = r.required_number("radius");
+  check_positive(r, "radius", b.radius_m, "m");
+  // Only point-mass gravity exists so far; the key is there so that files name their model.
+  r.choice("gravity", {"point"});
+  b.gravity = "point";
+  return b;
+}
+
+OrbitSection parse_orbit(const TomlTableReader& r) {
+  OrbitSection o;
+  o.model = read_choice(r, "model", kOrbitModelChoices, OrbitModelChoice::kCw);
+  o.semi_major_axis_au = r.number_or("semi_major_axis_au", 1.0);
+  check_positive(r, "semi_major_axis_au", o.semi_major_axis_au, "AU");
+  o.eccentricity = r.number_or("eccentricity", 0.0);
+  r.check(o.eccentricity >= 0.0 && o.eccentricity < 1.0, "eccentricity", o.eccentricity,
+          "must be >= 0 and < 1 (an ellipse)");
+  if (o.model == OrbitModelChoice::kCw && o.eccentricity != 0.0) {
+    r.fail("eccentricity",
+           "must be 0 with orbit.model = \"cw\" (Clohessy-Wiltshire assumes a circular orbit); "
+           "set orbit.model = \"full\" for an eccentric orbit");
+  }
+  o.period_days = r.number("period_days");
+  if (o.period_days)
+    check_positive(r, "period_days", *o.period_days, "days");
+  o.true_anomaly0_deg = r.number_or("true_anomaly0_deg", 0.0);
+  return o;
+}
+
+SpacecraftSection parse_spacecraft(const TomlTableReader& r) {
+  SpacecraftSection s;
+  s.mass_kg = r.required_number("mass");
+  check_positive(r, "mass", s.mass_kg, "kg");
+  s.radius_m = r.required_number("radius");
+  check_positive(r, "radius", s.radius_m, "m");
+
+  const std::optional<double> charge = r.number("charge");
+  const std::optional<double> charge_to_mass = r.number("charge_to_mass");
+  if (charge && charge_to_mass) {
+    const bool charge_first = r.line("charge") <= r.line("charge_to_mass");
+    const std::string_view first = charge_first ? "charge" : "charge_to_mass";
+    const std::string_view second = charge_first ? "charge_to_mass" : "charge";
+    r.fail(second, fmt::format("conflicts with {} on line {}; give spacecraft.charge or "
+                               "spacecraft.charge_to_mass, not both",
+                               r.full_key(first), r.line(first)));
+  }
+  s.charge_C = charge ? *charge : charge_to_mass.value_or(0.0) * s.mass_kg;
+  s.charge_to_mass_C_kg = charge_to_mass ? *charge_to_mass : s.charge_C / s.mass_kg;
+  s.charge_given_as_ratio = charge_to_mass.has_value();
+
+  s.srp = read_choice(r, "srp", kSrpChoices, SrpChoice::kCannonball);
+  if (s.srp == SrpChoice::kCannonball) {
+    for (std::string_view key : {"c_abs", "c_spec", "c_diff"}) {
+      if (!r.has(key))
+        r.fail_missing(key);
+    }
+  }
+  // Without SRP the coefficients are unused; the defaults describe a black body.
+  s.c_abs = r.number_or("c_abs", 1.0);
+  s.c_spec = r.number_or("c_spec", 0.0);
+  s.c_diff = r.number_or("c_diff", 0.0);
+  check_fraction(r, "c_abs", s.c_abs);
+  check_fraction(r, "c_spec", s.c_spec);
+  check_fraction(r, "c_diff", s.c_diff);
+  const double sum = s.c_abs + s.c_spec + s.c_diff;
+  if (std::abs(sum - 1.0) > kCoefficientSumTolerance) {
+    throw_campaign_error(r.source(), r.line("c_abs"), "spacecraft.c_abs + c_spec + c_diff",
+                         fmt::format("must sum to 1 within {} (got {} + {} + {} = {:.12g})",
+                                     kCoefficientSumTolerance, s.c_abs, s.c_spec, s.c_diff, sum));
+  }
+  return s;
+}
+
+SunSection parse_sun(const TomlTableReader& r) {
+  SunSection s;
+  s.flux_1au_W_m2 = r.number_or("flux_1au", 1361.0);
+  r.check(s.flux_1au_W_m2 >= 0.0, "flux_1au", s.flux_1au_W_m2, "must be >= 0 W/m^2");
+  s.shadow = read_choice(r, "shadow", kShadowChoices, ShadowChoice::kNone);
+  return s;
+}
+
+// `key` must be given exactly when the source is `needed_by`.
+void check_source_key(const TomlTableReader& r, std::string_view key, FieldSourceChoice source,
+                      FieldSourceChoice needed_by) {
+  const std::string_view needed_name = choice_name(kFieldSourceChoices, needed_by);
+  if (source == needed_by && !r.has(key))
+    r.fail_missing(key);
+  if (source != needed_by && r.has(key)) {
+    r.fail(key, fmt::format("only valid with field.source = \"{}\" (field.source is \"{}\")",
+                            needed_name, choice_name(kFieldSourceChoices, source)));
+  }
+}
+
+std::string resolve_relative_to(const std::string& campaign_path, const std::string& file) {
+  const std::filesystem::path path(file);
+  if (path.is_absolute())
+    return file;
+  return (std::filesystem::path(campaign_path).parent_path() / path).lexically_normal().string();
+}
+
+nlohmann::json toml_to_json(const toml::node& node) {
+  if (const toml::table* table = node.as_table()) {
+    nlohmann::json json = nlohmann::json::object();
+    for (const auto& [key, value] : *table)
+      json[std::string(key.str())] = toml_to_json(value);
+    return json;
+  }
+  if (const toml::array* array = node.as_array()) {
+    nlohmann::json json = nlohmann::json::array();
+    for (const toml::node& element : *array)
+      json.push_back(toml_to_json(element));
+    return json;
+  }
+  if (const auto* v = node.as_integer())
+    return v->get();
+  if (const auto* v = node.as_floating_point())
+    return v->get();
+  if (const auto* v = node.as_boolean())
+    return v->get();
+  if (const auto* v = node.as_string())
+    return v->get();
+  return nullptr;  // dates and times: no model parameter takes one, the model rejects it
+}
+
+void parse_field_placement(const TomlTableReader& r, FieldSection& f) {
+  for (std::string_view key : {"symmetry", "body_center_grid"}) {
+    if (r.has(key) && f.source != FieldSourceChoice::kFile)
+      r.fail(key, "only valid with field.source = \"file\" (synthetic models place themselves)");
+  }
+  f.symmetry = r.string("symmetry").value_or("");
+  if (!f.symmetry.empty() && f.symmetry != "none" && f.symmetry != "mirror-y" &&
+      f.symmetry != "mirror-z" && f.symmetry != "quarter-yz") {
+    r.fail("symmetry", "must be one of \"none\", \"mirror-y\", \"mirror-z\", \"quarter-yz\"");
+  }
+  f.body_center_grid_m = r.vector3("body_center_grid");
+}
+
+void parse_synthetic_grid(const TomlTableReader& r, FieldSection& f) {
+  const bool synthetic = f.source == FieldSourceChoice::kSynthetic;
+  for (std::string_view key : {"parameters", "grid", "grid_extent", "grid_spacing"}) {
+    if (r.has(key) && !synthetic)
+      r.fail(key, "only valid with field.source = \"synthetic\"");
+  }
+  f.parameters = nlohmann::json::object();
+  if (const toml::table* parameters = r.table("parameters"))
+    f.parameters = toml_to_json(*parameters);
+  f.grid = read_choice(r, "grid", kSyntheticGridChoices, SyntheticGridChoice::kStudy);
+  const bool full = f.grid == SyntheticGridChoice::kFull;
+  for (std::string_view key : {"grid_extent", "grid_spacing"}) {
+    if (full && !r.has(key))
+      r.fail_missing(key);
+    if (!full && r.has(key))
+      r.fail(key, "only valid with field.grid = \"full\"");
+  }
+  f.grid_extent_m = {0, 0, 0, 0, 0, 0};
+  f.grid_spacing_m = 0.0;
+  if (!full)
+    return;
+  const toml::node* extent = r.node("grid_extent");
+  const toml::array* values = extent->as_array();
+  if (!values || values->size() != 6)
+    r.fail("grid_extent", "expected an array of 6 numbers [x0, x1, y0, y1, z0, z1] in m");
+  for (std::size_t i = 0; i < 6; ++i) {
+    const std::optional<double> v = (*values)[i].value<double>();
+    if (!v || !std::isfinite(*v))
+      r.fail("grid_extent", "expected 6 finite numbers, in m");
+    f.grid_extent_m[i] = *v;
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (!(f.grid_extent_m[2 * a] < f.grid_extent_m[2 * a + 1]))
+      r.fail("grid_extent", fmt::format("needs {0}0 < {0}1", "xyz"[a]));
+  }
+  f.grid_spacing_m = r.required_number("grid_spacing");
+  check_positive(r, "grid_spacing", f.grid_spacing_m, "m");
+}
+
+FieldSection parse_field(const TomlTableReader& r) {
+  FieldSection f;
+  f.source = read_choice(r, "source", kFieldSourceChoices, FieldSourceChoice::kNone);
+  check_source_key(r, "uniform", f.source, FieldSourceChoice::kUniform);
+  check_source_key(r, "file", f.source, FieldSourceChoice::kFile);
+  check_source_key(r, "model", f.source, FieldSourceChoice::kSynthetic);
+  f.uniform_V_m = r.vector3("uniform").value_or(std::array<double, 3>{0.0, 0.0, 0.0});
+  if (const std::optional<std::string> file = r.string("file")) {
+    if (file->empty())
+      r.fail("file", "must name a field file");
+    f.file = resolve_relative_to(r.source(), *file);
+  }
+  f.model = r.string("model").value_or("");
+  if (f.source == FieldSourceChoice::kSynthetic && f.model.empty()) {
+    r.fail("model", "must name a synthetic field model");
+  }
+  f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kZero);
+  f.scale = r.number_or("scale", 1.0);
+  r.check(f.scale >= 0.0, "scale", f.scale, "must be >= 0");
+  parse_field_placement(r, f);
+  parse_synthetic_grid(r, f);
+  return f;
+}
+
+PropagationSection parse_propagation(const TomlTableReader& r, const BodySection& body) {
+  PropagationSection p;
+  p.integrator = read_choice(r, "integrator", kIntegratorChoices, IntegratorChoice::kDopri5);
+  p.step_s = r.number_or("step", 10.0);
+  check_positive(r, "step", p.step_s, "s");
+  p.duration_s = r.required_number("duration");
+  check_positive(r, "duration", p.duration_s, "s");
+  p.rtol = r.number_or("rtol", 1e-10);
+  r.check(p.rtol > 0.0 && p.rtol < 1.0, "rtol", p.rtol, "must be > 0 and < 1");
+  p.atol = r.number_or("atol", 1e-12);
+  check_positive(r, "atol", p.atol, "(in the state's units, m and m/s)");
+  p.min_step_s = r.number_or("min_step", 1e-6);
+  check_positive(r, "min_step", p.min_step_s, "s");
+  p.max_step_s = r.number_or("max_step", p.duration_s);
+  r.check(p.max_step_s >= p.min_step_s, "max_step", p.max_step_s,
+          fmt::format("must be >= propagation.min_step = {} s", p.min_step_s));
+  p.max_steps = r.integer("max_steps").value_or(100'000'000);
+  r.check(p.max_steps >= 1, "max_steps", static_cast<double>(p.max_steps),
+          "must be an integer >= 1");
+  p.escape_distance_m = r.number_or("escape_distance", 10000.0);
+  r.check(p.escape_distance_m > body.radius_m, "escape_distance", p.escape_distance_m,
+          fmt::format("must be > body.radius = {} m", body.radius_m));
+  p.event_tolerance_s = r.number_or("event_tolerance", 1e-6);
+  check_positive(r, "event_tolerance", p.event_tolerance_s, "s");
+
+  const double rk4_steps = p.duration_s / p.step_s;
+  r.check(
+      p.integrator != IntegratorChoice::kRk4 || rk4_steps <= static_cast<double>(p.max_steps),
+      "step", p.step_s,
+      fmt::format("rk4 would need duration/step = {:.6g} steps, more than propagation.max_steps = "
+                  "{}; use a larger step or raise max_steps",
+                  rk4_steps, p.max_steps));
+  return p;
+}
+
+InitialSection parse_initial(const TomlTableReader& r, const BodySection& body,
+                             const PropagationSection& propagation) {
+  InitialSection i;
+  i.position_m = r.required_vector3("position");
+  const double distance = norm(i.position_m);
+  if (distance <= body.radius_m) {
+    r.fail("position", fmt::format("must lie outside the body: |position| = {} m is not > "
+                                   "body.radius = {} m",
+                                   distance, body.radius_m));
+  }
+  if (distance >= propagation.escape_distance_m) {
+    r.fail("position", fmt::format("must lie inside the escape sphere: |position| = {} m is not < "
+                                   "propagation.escape_distance = {} m",
+                                   distance, propagation.escape_distance_m));
+  }
+  i.velocity_m_s = r.vector3("velocity").value_or(std::array<double, 3>{0.0, 0.0, 0.0});
+  return i;
+}
+
+HoldSection parse_hold(const TomlTableReader& r, const InitialSection& initial) {
+  HoldSection h;
+  h.center_m = r.vector3("center").value_or(initial.position_m);
+  h.radius_m = r.number_or("radius", 1.0);
+  check_positive(r, "radius", h.radius_m, "m");
+  return h;
+}
+
+// A pair of numbers [a, b] (integers when `integers`), each checked by `ok`.
+std::array<double, 2> read_pair(const TomlTableReader& r, std::string_view key, bool integers,
+                                bool (*ok)(double), std::string_view requirement) {
+  const toml::node* node = r.node(key);
+  if (!node)
+    r.fail_missing(key);
+  const toml::array* values = node->as_array();
+  if (!values || values->size() != 2)
+    r.fail(key, fmt::format("expected an array of 2 {}", requirement));
+  std::array<double, 2> out{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::optional<double> v = (*values)[i].value<double>();
+    const bool integral = !integers || (*values)[i].is_integer();
+    if (!v || !integral || !ok(*v))
+      r.fail(key, fmt::format("expected 2 {} (got {})", requirement, toml_value_text(*node)));
+    out[i] = *v;
+  }
+  return out;
+}
+
+std::optional<BasinSection> parse_basin(const TomlTableReader& r, const CampaignSection& campaign,
+                                        const HoldSection& hold) {
+  const bool basin = campaign.kind == CampaignKind::kBasin;
+  if (!basin) {
+    if (r.table_line() > 0)
+      r.fail("plane", "a [basin] table needs campaign.kind = \"basin\"");
+    return std::nullopt;
+  }
+  if (r.table_line() == 0) {
+    throw_campaign_error(r.source(), 0, "basin",
+                         "campaign.kind = \"basin\" needs a [basin] table (plane, half_width, "
+                         "resolution)");
+  }
+  BasinSection b;
+  b.plane = read_choice(r, "plane", kBasinPlaneChoices, BasinPlane::kXy);
+  b.center_m = r.vector3("center").value_or(hold.center_m);
+  b.half_width_m = read_pair(
+      r, "half_width", false, [](double v) { return std::isfinite(v) && v > 0.0; },
+      "half widths > 0, in m");
+  const std::array<double, 2> pixels = read_pair(
+      r, "resolution", true,
+      [](double v) { return v >= 2.0 && v <= static_cast<double>(kMaxBasinPixelsPerAxis); },
+      fmt::format("whole numbers of pixels from 2 to {}", kMaxBasinPixelsPerAxis));
+  b.resolution = {static_cast<int>(pixels[0]), static_cast<int>(pixels[1])};
+  b.capture_radius_m = r.number_or("capture_radius", hold.radius_m);
+  check_positive(r, "capture_radius", b.capture_radius_m, "m");
+  return b;
+}
+
+std::string single_line(std::string_view text) {
+  std::string line(text);
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  return line;
+}
+
+}  // namespace
+
+CampaignSettings load_campaign_file(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) {
+    throw InputError(fmt::format("cannot open campaign file '{}': it is a directory", path));
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    throw InputError(fmt::format("cannot open campaign file '{}': {}", path, std::strerror(errno)));
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_campaign_toml(text.str(), path);
+}
+
+CampaignSettings parse_campaign_toml(std::string_view text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source_name));
+  } catch (const toml::parse_error& error) {
+    throw InputError(fmt::format("{}:{}:{}: TOML syntax error: {}", source_name,
+                                 error.source().begin.line, error.source().begin.column,
+                                 single_line(error.description())));
+  }
+
+  const SectionReaders sections = open_sections(root, source_name);
+  CampaignSettings settings;
+  settings.source_path = source_name;
+  settings.campaign = parse_campaign(sections.campaign);
+  settings.body = parse_body(sections.body);
+  settings.orbit = parse_orbit(sections.orbit);
+  settings.spacecraft = parse_spacecraft(sections.spacecraft);
+  settings.sun = parse_sun(sections.sun);
+  settings.field = parse_field(sections.field);
+  settings.propagation = parse_propagation(sections.propagation, settings.body);
+  settings.initial = parse_initial(sections.initial, settings.body, settings.propagation);
+  settings.hold = parse_hold(sections.hold, settings.initial);
+  settings.basin = parse_basin(sections.basin, settings.campaign, settings.hold);
+  if (settings.basin) {
+    const auto& px = settings.basin->resolution;
+    settings.campaign.samples = static_cast<long long>(px[0]) * px[1];
+    if (sections.dispersions) {
+      throw_campaign_error(source_name, source_line(*sections.dispersions), "dispersion",
+                           "a basin map is deterministic: remove the [[dispersion]] tables or "
+                           "set campaign.kind = \"dispersion\"");
+    }
+  }
+  settings.dispersions = parse_dispersions(sections.dispersions, settings, source_name);
+  return settings;
+}
+
+}  // namespace eglider

@@ -1,0 +1,128 @@
+// campaign_to_json (declared in campaign_loader.h): the resolved settings under the campaign
+// file's own key names, so that an output's metadata reads like the file that produced it.
+#include "host/model/campaign_choices.h"
+#include "host/model/campaign_loader.h"
+#include "host/model/dispersion_targets.h"
+
+namespace eglider {
+namespace {
+
+nlohmann::json dispersion_to_json(const DispersionSpec& spec) {
+  nlohmann::json json{{"target", spec.target},
+                      {"distribution", spec.distribution},
+                      {"latin_hypercube", spec.latin_hypercube}};
+  const auto put_if_given = [&json](const char* key, const auto& values) {
+    if (!values.empty())
+      json[key] = values;
+  };
+  put_if_given("mean", spec.mean);
+  put_if_given("sigma", spec.sigma);
+  put_if_given("covariance", spec.covariance);
+  put_if_given("low", spec.low);
+  put_if_given("high", spec.high);
+  if (!spec.values.empty()) {
+    const std::size_t dimension =
+        static_cast<std::size_t>(find_dispersion_target(spec.target)->dimension);
+    if (dimension == 1) {
+      json["values"] = spec.values;
+    } else {
+      nlohmann::json vectors = nlohmann::json::array();
+      for (std::size_t i = 0; i + dimension <= spec.values.size(); i += dimension) {
+        vectors.push_back(
+            std::vector<double>(spec.values.begin() + i, spec.values.begin() + i + dimension));
+      }
+      json["values"] = vectors;
+    }
+  }
+  return json;
+}
+
+nlohmann::json field_to_json(const FieldSection& f) {
+  nlohmann::json json{{"source", choice_name(kFieldSourceChoices, f.source)},
+                      {"outside", choice_name(kOutsidePolicyChoices, f.outside)},
+                      {"scale", f.scale}};
+  switch (f.source) {
+    case FieldSourceChoice::kNone:
+      break;
+    case FieldSourceChoice::kUniform:
+      json["uniform"] = f.uniform_V_m;
+      break;
+    case FieldSourceChoice::kFile:
+      json["file"] = f.file;
+      if (!f.symmetry.empty())
+        json["symmetry"] = f.symmetry;
+      if (f.body_center_grid_m)
+        json["body_center_grid"] = *f.body_center_grid_m;
+      break;
+    case FieldSourceChoice::kSynthetic:
+      json["model"] = f.model;
+      json["parameters"] = f.parameters;
+      json["grid"] = choice_name(kSyntheticGridChoices, f.grid);
+      if (f.grid == SyntheticGridChoice::kFull) {
+        json["grid_extent"] = f.grid_extent_m;
+        json["grid_spacing"] = f.grid_spacing_m;
+      }
+      break;
+  }
+  return json;
+}
+
+}  // namespace
+
+nlohmann::json campaign_to_json(const CampaignSettings& s) {
+  nlohmann::json json;
+  json["source_path"] = s.source_path;
+  json["campaign"] = {{"name", s.campaign.name},
+                      {"description", s.campaign.description},
+                      {"kind", choice_name(kCampaignKindChoices, s.campaign.kind)},
+                      {"samples", s.campaign.samples},
+                      {"seed", s.campaign.seed},
+                      {"backend", choice_name(kBackendChoices, s.campaign.backend)}};
+  json["body"] = {
+      {"mu", s.body.mu_m3_s2}, {"radius", s.body.radius_m}, {"gravity", s.body.gravity}};
+  // period_days null: the mean motion comes from Kepler's third law.
+  json["orbit"] = {{"model", choice_name(kOrbitModelChoices, s.orbit.model)},
+                   {"semi_major_axis_au", s.orbit.semi_major_axis_au},
+                   {"eccentricity", s.orbit.eccentricity},
+                   {"period_days", s.orbit.period_days ? nlohmann::json(*s.orbit.period_days)
+                                                       : nlohmann::json(nullptr)},
+                   {"true_anomaly0_deg", s.orbit.true_anomaly0_deg}};
+  json["spacecraft"] = {{"mass", s.spacecraft.mass_kg},
+                        {"radius", s.spacecraft.radius_m},
+                        {"charge", s.spacecraft.charge_C},
+                        {"charge_to_mass", s.spacecraft.charge_to_mass_C_kg},
+                        {"srp", choice_name(kSrpChoices, s.spacecraft.srp)},
+                        {"c_abs", s.spacecraft.c_abs},
+                        {"c_spec", s.spacecraft.c_spec},
+                        {"c_diff", s.spacecraft.c_diff}};
+  json["sun"] = {{"flux_1au", s.sun.flux_1au_W_m2},
+                 {"shadow", choice_name(kShadowChoices, s.sun.shadow)}};
+  json["field"] = field_to_json(s.field);
+  json["initial"] = {{"position", s.initial.position_m}, {"velocity", s.initial.velocity_m_s}};
+  const PropagationSection& p = s.propagation;
+  json["propagation"] = {{"integrator", choice_name(kIntegratorChoices, p.integrator)},
+                         {"step", p.step_s},
+                         {"duration", p.duration_s},
+                         {"rtol", p.rtol},
+                         {"atol", p.atol},
+                         {"min_step", p.min_step_s},
+                         {"max_step", p.max_step_s},
+                         {"max_steps", p.max_steps},
+                         {"escape_distance", p.escape_distance_m},
+                         {"event_tolerance", p.event_tolerance_s}};
+  json["hold"] = {{"center", s.hold.center_m}, {"radius", s.hold.radius_m}};
+  if (s.basin) {
+    const BasinSection& b = *s.basin;
+    json["basin"] = {{"plane", choice_name(kBasinPlaneChoices, b.plane)},
+                     {"center", b.center_m},
+                     {"half_width", b.half_width_m},
+                     {"resolution", b.resolution},
+                     {"capture_radius", b.capture_radius_m}};
+  }
+  json["dispersion"] = nlohmann::json::array();
+  for (const DispersionSpec& spec : s.dispersions)
+    json["dispersion"].push_back(dispersion_to_json(spec));
+  return json;
+}
+
+}  // namespace eglider

@@ -1,0 +1,59 @@
+#include "host/model/dispersion_targets.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace eglider {
+
+const std::vector<DispersionTarget>& dispersion_targets() {
+  static const std::vector<DispersionTarget> targets{
+      {"initial.position", 3},         {"initial.velocity", 3},
+      {"spacecraft.charge", 1},        {"spacecraft.charge_to_mass", 1},
+      {"spacecraft.mass", 1},          {"spacecraft.radius", 1},
+      {"spacecraft.c_abs", 1},         {"spacecraft.c_spec", 1},
+      {"spacecraft.c_diff", 1},        {"field.scale", 1},
+      {"orbit.semi_major_axis_au", 1}, {"orbit.true_anomaly0_deg", 1},
+  };
+  return targets;
+}
+
+std::optional<DispersionTarget> find_dispersion_target(std::string_view name) {
+  for (const DispersionTarget& target : dispersion_targets()) {
+    if (target.name == name)
+      return target;
+  }
+  return std::nullopt;
+}
+
+std::vector<double> nominal_value(const CampaignSettings& s, std::string_view target) {
+  const auto vector = [](const std::array<double, 3>& v) {
+    return std::vector<double>(v.begin(), v.end());
+  };
+  if (target == "initial.position")
+    return vector(s.initial.position_m);
+  if (target == "initial.velocity")
+    return vector(s.initial.velocity_m_s);
+  if (target == "spacecraft.charge")
+    return {s.spacecraft.charge_C};
+  if (target == "spacecraft.charge_to_mass")
+    return {s.spacecraft.charge_to_mass_C_kg};
+  if (target == "spacecraft.mass")
+    return {s.spacecraft.mass_kg};
+  if (target == "spacecraft.radius")
+    return {s.spacecraft.radius_m};
+  if (target == "spacecraft.c_abs")
+    return {s.spacecraft.c_abs};
+  if (target == "spacecraft.c_spec")
+    return {s.spacecraft.c_spec};
+  if (target == "spacecraft.c_diff")
+    return {s.spacecraft.c_diff};
+  if (target == "field.scale")
+    return {1.0};
+  if (target == "orbit.semi_major_axis_au")
+    return {s.orbit.semi_major_axis_au};
+  if (target == "orbit.true_anomaly0_deg")
+    return {s.orbit.true_anomaly0_deg};
+  throw std::logic_error("no nominal value for dispersion target '" + std::string(target) + "'");
+}
+
+}  // namespace eglider

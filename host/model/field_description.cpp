@@ -1,0 +1,54 @@
+#include "host/model/field_description.h"
+
+#include <fmt/format.h>
+
+#include "fields/formats/native_field_file.h"
+
+namespace eglider {
+
+nlohmann::ordered_json describe_field(const FieldSection& field, const FieldData* data) {
+  nlohmann::ordered_json json;
+  if (!data) {
+    const bool uniform = field.source == FieldSourceChoice::kUniform;
+    json["source"] = uniform ? "uniform" : "none";
+    json["synthetic"] = uniform;  // an analytic what-if field is not measured data either
+    if (uniform)
+      json["uniform_V_m"] = field.uniform_V_m;
+    json["scale"] = field.scale;
+    return json;
+  }
+  const GridGeometry& g = data->geometry;
+  json["source"] = data->metadata.source;
+  json["synthetic"] = data->metadata.synthetic;
+  if (data->metadata.synthetic) {
+    json["note"] = "SYNTHETIC FIELD: made up by a model, not PIC data";
+  }
+  json["provenance"] = data->metadata.provenance;
+  json["model_parameters"] = data->metadata.model_parameters;
+  json["nodes"] = {g.nodes[0], g.nodes[1], g.nodes[2]};
+  json["spacing_m"] = {g.spacing_m.x, g.spacing_m.y, g.spacing_m.z};
+  json["body_center_grid_m"] = {g.body_center_grid_m.x, g.body_center_grid_m.y,
+                                g.body_center_grid_m.z};
+  json["symmetry"] = symmetry_name(g.symmetry);
+  json["outside"] = field.outside == OutsidePolicyChoice::kError ? "error" : "zero";
+  json["scale"] = field.scale;
+  return json;
+}
+
+std::string field_summary_line(const FieldSection& field, const FieldData* data) {
+  if (!data) {
+    if (field.source == FieldSourceChoice::kUniform) {
+      return fmt::format("uniform what-if field E = [{}, {}, {}] V/m x {} (analytic, not PIC data)",
+                         field.uniform_V_m[0], field.uniform_V_m[1], field.uniform_V_m[2],
+                         field.scale);
+    }
+    return "none";
+  }
+  const GridGeometry& g = data->geometry;
+  return fmt::format("{}{} on {} x {} x {} nodes, symmetry {}, scale {}",
+                     data->metadata.synthetic ? "SYNTHETIC (not PIC data) " : "",
+                     data->metadata.source, g.nodes[0], g.nodes[1], g.nodes[2],
+                     symmetry_name(g.symmetry), field.scale);
+}
+
+}  // namespace eglider

@@ -1,0 +1,103 @@
+#include "host/model/model_factory.h"
+
+#include <cmath>
+
+#include "fields/field_loader.h"
+#include "fields/synthetic/synthetic_grid.h"
+#include "fields/synthetic/synthetic_registry.h"
+#include "host/base/errors.h"
+#include "kernels/physics/constants.h"
+
+namespace eglider {
+
+HeliocentricOrbit make_heliocentric_orbit(const OrbitSection& orbit) {
+  using namespace constants;
+  const double a_m = orbit.semi_major_axis_au * kAstronomicalUnit_m;
+  const double n = orbit.period_days
+                       ? 2.0 * kPi / (*orbit.period_days * kSecondsPerDay)
+                       : std::sqrt(kSunGravitationalParameter_m3_s2 / (a_m * a_m * a_m));
+  const double theta0 = orbit.true_anomaly0_deg * kPi / 180.0;
+  return {a_m, orbit.eccentricity, n, n * n * a_m * a_m * a_m,
+          mean_from_true_anomaly(theta0, orbit.eccentricity)};
+}
+
+DynamicsModel make_dynamics_model(const CampaignSettings& s) {
+  DynamicsModel model{};
+  model.frame.kind = s.orbit.model == OrbitModelChoice::kCw ? FrameModelKind::kClohessyWiltshire
+                                                            : FrameModelKind::kFullEccentric;
+  model.frame.orbit = make_heliocentric_orbit(s.orbit);
+  model.gravity = {GravityModelKind::kPointMass, s.body.mu_m3_s2};
+
+  const OpticalCoefficients optical{s.spacecraft.c_abs, s.spacecraft.c_spec, s.spacecraft.c_diff};
+  const double area_m2 = constants::kPi * s.spacecraft.radius_m * s.spacecraft.radius_m;
+  const double pressure_1au_N_m2 = s.sun.flux_1au_W_m2 / constants::kSpeedOfLight_m_s;
+  model.srp.enabled = s.spacecraft.srp == SrpChoice::kCannonball;
+  model.srp.acceleration_1au_m_s2 =
+      pressure_1au_N_m2 * area_m2 * cannonball_factor(optical) / s.spacecraft.mass_kg;
+  switch (s.sun.shadow) {
+    case ShadowChoice::kNone:
+      model.srp.shadow = ShadowModelKind::kNone;
+      break;
+    case ShadowChoice::kCylindrical:
+      model.srp.shadow = ShadowModelKind::kCylindrical;
+      break;
+    case ShadowChoice::kConical:
+      model.srp.shadow = ShadowModelKind::kConical;
+      break;
+  }
+  model.srp.body_radius_m = s.body.radius_m;
+  model.charge_to_mass_C_kg = s.spacecraft.charge_to_mass_C_kg;
+  return model;
+}
+
+PropagationSettings make_propagation_settings(const CampaignSettings& s) {
+  const PropagationSection& p = s.propagation;
+  PropagationSettings ps{};
+  ps.integrator =
+      p.integrator == IntegratorChoice::kRk4 ? IntegratorKind::kRk4 : IntegratorKind::kDopri5;
+  ps.step_s = p.step_s;
+  ps.duration_s = p.duration_s;
+  ps.rtol = p.rtol;
+  ps.atol = p.atol;
+  ps.min_step_s = p.min_step_s;
+  ps.max_step_s = p.max_step_s;
+  ps.max_steps = p.max_steps;
+  const bool gridded =
+      s.field.source == FieldSourceChoice::kFile || s.field.source == FieldSourceChoice::kSynthetic;
+  ps.events = {s.body.radius_m, p.escape_distance_m, p.event_tolerance_s,
+               gridded && s.field.outside == OutsidePolicyChoice::kError};
+  return ps;
+}
+
+CampaignField make_campaign_field(const CampaignSettings& s) {
+  const FieldSection& f = s.field;
+  switch (f.source) {
+    case FieldSourceChoice::kNone:
+      return {NoField{}, nullptr};
+    case FieldSourceChoice::kUniform:
+      return {UniformField{f.scale * Vec3{f.uniform_V_m[0], f.uniform_V_m[1], f.uniform_V_m[2]}},
+              nullptr};
+    case FieldSourceChoice::kFile:
+    case FieldSourceChoice::kSynthetic:
+      break;
+  }
+  std::shared_ptr<FieldData> data;
+  if (f.source == FieldSourceChoice::kFile) {
+    data = std::make_shared<FieldData>(load_field_file(f.file, {f.symmetry, f.body_center_grid_m}));
+  } else {
+    const auto model = make_synthetic_model(f.model, f.parameters, s.body.radius_m);
+    const GridGeometry grid = f.grid == SyntheticGridChoice::kStudy
+                                  ? study_grid()
+                                  : full_domain_grid(f.grid_extent_m, f.grid_spacing_m);
+    data = std::make_shared<FieldData>(generate_synthetic_field(*model, grid));
+  }
+  return {data->view(f.scale), data};
+}
+
+TranslationalState make_initial_state(const CampaignSettings& s) {
+  const auto& r = s.initial.position_m;
+  const auto& v = s.initial.velocity_m_s;
+  return make_translational_state({r[0], r[1], r[2]}, {v[0], v[1], v[2]});
+}
+
+}  // namespace eglider

@@ -25,6 +25,7 @@ target_link_libraries(eglider_host PUBLIC eglider_core tomlplusplus::tomlplusplu
                       nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen hdf5::hdf5
                       hdf5::hdf5_hl)
 target_link_libraries(eglider_host PUBLIC eglider_plot)
+target_link_libraries(eglider_host PRIVATE Boost::headers)
 target_compile_options(eglider_host PRIVATE -Wall -Wextra -Wpedantic)
 if(EGLIDER_WITH_CUDA)
   target_link_libraries(eglider_host PUBLIC eglider_gpu)

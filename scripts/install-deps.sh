@@ -13,7 +13,7 @@ packages=(
   libcli11-dev
   nlohmann-json3-dev
   libfmt-dev
-  zlib1g-dev libxml2-utils
+  libpng-dev zlib1g-dev libxml2-utils
   libboost-dev
 )
 # --browser: also Debian's chromium, for the real-browser test of the HTML report

@@ -35,7 +35,9 @@ file(GLOB EGLIDER_ANALYSIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 eglider_add_catch_test(analysis_tests SOURCES ${EGLIDER_ANALYSIS_TEST_SOURCES}
                        LIBRARIES eglider_host)
 
-# The SVG plotting module alone; zlib to inflate the PNGs it writes.
+# The SVG plotting module alone; zlib to inflate the PNGs it writes, a decoder independent of
+# the libpng that encodes them.
+find_package(ZLIB REQUIRED)
 file(GLOB EGLIDER_REPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 eglider_add_catch_test(report_tests SOURCES ${EGLIDER_REPORT_TEST_SOURCES}
                        LIBRARIES eglider_plot ZLIB::ZLIB)
@@ -44,7 +46,7 @@ file(GLOB EGLIDER_REPORT_HOST_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/report/host/*.cpp)
 if(EGLIDER_REPORT_HOST_TEST_SOURCES)
   eglider_add_catch_test(report_host_tests SOURCES ${EGLIDER_REPORT_HOST_TEST_SOURCES}
-                         LIBRARIES eglider_host)
+                         LIBRARIES eglider_host Boost::headers)
 endif()
 
 add_subdirectory(cli)

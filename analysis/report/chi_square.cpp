@@ -3,47 +3,21 @@
 #include <cmath>
 #include <limits>
 
+#include <boost/math/policies/policy.hpp>
+#include <boost/math/special_functions/gamma.hpp>
+
 namespace eglider {
 namespace {
 
-constexpr double kEpsilon = 1e-15;
-constexpr int kMaxIterations = 100000;
-
-// P(a, x) by its series, for x < a + 1.
-double lower_series(double a, double x) {
-  double term = 1.0 / a;
-  double sum = term;
-  for (int n = 1; n < kMaxIterations; ++n) {
-    term *= x / (a + n);
-    sum += term;
-    if (std::fabs(term) < std::fabs(sum) * kEpsilon)
-      break;
-  }
-  return sum * std::exp(-x + a * std::log(x) - std::lgamma(a));
-}
-
-// Q(a, x) by Lentz's continued fraction, for x >= a + 1.
-double upper_fraction(double a, double x) {
-  const double tiny = std::numeric_limits<double>::min() / kEpsilon;
-  double b = x + 1.0 - a;
-  double c = 1.0 / tiny;
-  double d = 1.0 / b;
-  double h = d;
-  for (int i = 1; i < kMaxIterations; ++i) {
-    const double an = -i * (i - a);
-    b += 2.0;
-    d = an * d + b;
-    d = std::fabs(d) < tiny ? tiny : d;
-    c = b + an / c;
-    c = std::fabs(c) < tiny ? tiny : c;
-    d = 1.0 / d;
-    const double delta = d * c;
-    h *= delta;
-    if (std::fabs(delta - 1.0) < kEpsilon)
-      break;
-  }
-  return std::exp(-x + a * std::log(x) - std::lgamma(a)) * h;
-}
+// The arguments are checked before Boost sees them. Should Boost still meet a domain, pole,
+// overflow or evaluation error, it sets errno and returns a value (NaN for a domain error, its
+// best estimate where a series did not converge) instead of throwing: a report never fails on
+// a p-value.
+using QuietPolicy = boost::math::policies::policy<
+    boost::math::policies::domain_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::pole_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::overflow_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::evaluation_error<boost::math::policies::errno_on_error>>;
 
 }  // namespace
 
@@ -52,9 +26,9 @@ double chi_square_survival(double x, int dof) {
     return std::numeric_limits<double>::quiet_NaN();
   if (x <= 0.0)
     return 1.0;
-  const double a = 0.5 * dof;
-  const double half = 0.5 * x;
-  return half < a + 1.0 ? 1.0 - lower_series(a, half) : upper_fraction(a, half);
+  if (std::isinf(x))
+    return 0.0;
+  return boost::math::gamma_q(0.5 * dof, 0.5 * x, QuietPolicy());
 }
 
 Homogeneity bin_homogeneity(const std::vector<ProportionBin>& bins) {

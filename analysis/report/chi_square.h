@@ -9,8 +9,8 @@
 namespace eglider {
 
 // P(X > x) for X chi-square with `dof` degrees of freedom: the regularised upper incomplete
-// gamma function Q(dof / 2, x / 2), by its series below a + 1 and its continued fraction above
-// (Numerical Recipes, 3rd ed., section 6.2), to about 1e-14 relative.
+// gamma function Q(dof / 2, x / 2), from Boost.Math (boost::math::gamma_q), accurate to a few
+// ulp. NaN for dof < 1 or a NaN x; 1 for x <= 0; 0 for x = +infinity.
 double chi_square_survival(double x, int dof);
 
 struct Homogeneity {

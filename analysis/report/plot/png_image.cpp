@@ -1,47 +1,15 @@
 #include "analysis/report/plot/png_image.h"
 
+#include <png.h>
 #include <zlib.h>
 
 #include <algorithm>
+#include <cstring>
+#include <new>
 #include <stdexcept>
 
 namespace eglider::plot {
 namespace {
-
-void put_u32(std::vector<std::uint8_t>* out, std::uint32_t value) {
-  for (int shift = 24; shift >= 0; shift -= 8) {
-    out->push_back(static_cast<std::uint8_t>(value >> shift));
-  }
-}
-
-// length, type, data, CRC-32 of type and data.
-void put_chunk(std::vector<std::uint8_t>* out, const char* type,
-               const std::vector<std::uint8_t>& data) {
-  put_u32(out, static_cast<std::uint32_t>(data.size()));
-  const std::size_t type_at = out->size();
-  out->insert(out->end(), type, type + 4);
-  out->insert(out->end(), data.begin(), data.end());
-  const uLong crc = crc32(0L, out->data() + type_at, static_cast<uInt>(4 + data.size()));
-  put_u32(out, static_cast<std::uint32_t>(crc));
-}
-
-std::vector<std::uint8_t> deflated_rows(const IndexedImage& image) {
-  std::vector<std::uint8_t> raw;
-  raw.reserve(static_cast<std::size_t>(image.height) * (image.width + 1));
-  for (int row = 0; row < image.height; ++row) {
-    raw.push_back(0);  // filter type None
-    const auto begin = image.pixels.begin() + static_cast<std::ptrdiff_t>(row) * image.width;
-    raw.insert(raw.end(), begin, begin + image.width);
-  }
-  uLongf size = compressBound(static_cast<uLong>(raw.size()));
-  std::vector<std::uint8_t> deflated(size);
-  if (compress2(deflated.data(), &size, raw.data(), static_cast<uLong>(raw.size()),
-                Z_BEST_COMPRESSION) != Z_OK) {
-    throw std::runtime_error("png: zlib could not compress the image");
-  }
-  deflated.resize(size);
-  return deflated;
-}
 
 void validate(const IndexedImage& image) {
   if (image.width < 1 || image.height < 1) {
@@ -63,33 +31,112 @@ void validate(const IndexedImage& image) {
   }
 }
 
+// What libpng's callbacks share with encode_png: plain data only, since libpng leaves them by
+// longjmp.
+struct PngSink {
+  std::vector<std::uint8_t>* out = nullptr;
+  char error[200] = {};
+};
+
+PngSink* sink_of(png_structp png) {
+  return static_cast<PngSink*>(png_get_io_ptr(png));
+}
+
+// libpng's error callback must not return: it keeps the message and jumps back to write_png.
+// The sink reaches it as the error pointer, which is set from png_create_write_struct on (the
+// io pointer only later).
+void on_error(png_structp png, png_const_charp message) {
+  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
+  std::strncpy(sink->error, message, sizeof sink->error - 1);
+  png_longjmp(png, 1);
+}
+
+void on_warning(png_structp, png_const_charp) {}  // nothing libpng warns about applies here
+
+// No exception may leave a callback into C code: an allocation failure becomes a libpng error,
+// raised after the catch block has ended.
+void append(png_structp png, png_bytep data, png_size_t length) {
+  bool out_of_memory = false;
+  try {
+    sink_of(png)->out->insert(sink_of(png)->out->end(), data, data + length);
+  } catch (const std::bad_alloc&) {
+    out_of_memory = true;
+  }
+  if (out_of_memory) {
+    png_error(png, "out of memory for the encoded image");
+  }
+}
+
+void flush_nothing(png_structp) {}
+
+// The libpng calls, in a frame of their own that holds no C++ object: an error longjmps back to
+// the setjmp here, skipping only libpng's frames and this one's callees. Everything with a
+// destructor lives in encode_png, which calls this. False on a libpng error (the message is in
+// the sink).
+bool write_png(png_structp png, png_infop info, PngSink* sink, const IndexedImage& image,
+               const png_color* palette, const png_byte* alpha, int alpha_count, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) {
+    return false;
+  }
+  png_set_write_fn(png, sink, append, flush_nothing);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_PALETTE,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_PLTE(png, info, palette, static_cast<int>(image.palette.size()));
+  if (alpha_count > 0) {
+    png_set_tRNS(png, info, alpha, alpha_count, nullptr);
+  }
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_set_compression_level(png, Z_BEST_COMPRESSION);
+  png_set_rows(png, info, rows);
+  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  return true;
+}
+
+// png_destroy_write_struct on every way out of encode_png.
+struct PngWriter {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~PngWriter() { png_destroy_write_struct(&png, &info); }
+};
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_png(const IndexedImage& image) {
   validate(image);
-  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-
-  std::vector<std::uint8_t> header;
-  put_u32(&header, static_cast<std::uint32_t>(image.width));
-  put_u32(&header, static_cast<std::uint32_t>(image.height));
-  // bit depth 8, colour type 3 (palette), deflate, adaptive filtering, no interlace
-  header.insert(header.end(), {8, 3, 0, 0, 0});
-  put_chunk(&png, "IHDR", header);
-
-  std::vector<std::uint8_t> palette;
+  std::vector<png_color> palette;
   for (const Color color : image.palette) {
-    palette.insert(palette.end(), {color.r, color.g, color.b});
+    palette.push_back({color.r, color.g, color.b});
   }
-  put_chunk(&png, "PLTE", palette);
-
+  // Alpha for entries 0 .. transparent_index; later entries stay opaque.
+  std::vector<png_byte> alpha;
   if (image.transparent_index >= 0) {
-    // Alpha for entries 0 .. transparent_index; later entries stay opaque.
-    std::vector<std::uint8_t> alpha(static_cast<std::size_t>(image.transparent_index) + 1, 255);
+    alpha.assign(static_cast<std::size_t>(image.transparent_index) + 1, 255);
     alpha.back() = 0;
-    put_chunk(&png, "tRNS", alpha);
   }
-  put_chunk(&png, "IDAT", deflated_rows(image));
-  put_chunk(&png, "IEND", {});
+  // libpng reads the rows and never writes them.
+  std::vector<png_bytep> rows;
+  for (int row = 0; row < image.height; ++row) {
+    rows.push_back(const_cast<png_bytep>(image.pixels.data()) +
+                   static_cast<std::ptrdiff_t>(row) * image.width);
+  }
+  std::vector<std::uint8_t> png;
+  PngSink sink;
+  sink.out = &png;
+
+  PngWriter writer;
+  writer.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
+  if (writer.png == nullptr) {
+    throw std::runtime_error("png: libpng could not start an encoder");
+  }
+  writer.info = png_create_info_struct(writer.png);
+  if (writer.info == nullptr) {
+    throw std::runtime_error("png: libpng could not start an encoder");
+  }
+  if (!write_png(writer.png, writer.info, &sink, image, palette.data(), alpha.data(),
+                 static_cast<int>(alpha.size()), rows.data())) {
+    throw std::runtime_error(std::string("png: libpng could not encode the image: ") + sink.error);
+  }
   return png;
 }
 

@@ -18,8 +18,10 @@ struct IndexedImage {
   int transparent_index = -1;        // this palette entry is drawn fully transparent; -1: none
 };
 
-// The PNG file: 8-bit palette colour type, one zlib stream, no filtering (indexed images gain
-// nothing from it). std::invalid_argument for an inconsistent image.
+// The PNG file, written by libpng: 8-bit palette colour type, a tRNS chunk when there is a
+// transparent index, no filtering (indexed images gain nothing from it), zlib level 9.
+// std::invalid_argument for an inconsistent image; std::runtime_error with libpng's message
+// should libpng fail, as it does for more than a million pixels a row or a column (its limit).
 std::vector<std::uint8_t> encode_png(const IndexedImage& image);
 
 // Standard base64 (RFC 4648) with padding, no line breaks.

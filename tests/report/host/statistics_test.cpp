@@ -3,6 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
+
+#include <boost/math/distributions/normal.hpp>
 
 #include "analysis/report/chi_square.h"
 #include "analysis/report/kaplan_meier.h"
@@ -185,6 +188,25 @@ TEST_CASE("The chi-square tail matches its closed forms", "[report]") {
   CHECK(chi_square_survival(50.0, 4) == Approx(std::exp(-25.0) * 26.0).epsilon(1e-10));
   CHECK(chi_square_survival(16.918977604620448, 9) == Approx(0.05).epsilon(1e-9));
   CHECK(chi_square_survival(0.0, 3) == 1.0);
+}
+
+TEST_CASE("The chi-square tail outside its domain", "[report]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(std::isnan(chi_square_survival(1.0, 0)));
+  CHECK(std::isnan(chi_square_survival(1.0, -2)));
+  CHECK(std::isnan(chi_square_survival(nan, 3)));
+  CHECK(std::isnan(chi_square_survival(-1.0, 0)));  // the degrees of freedom are checked first
+  CHECK(chi_square_survival(-4.0, 3) == 1.0);
+  CHECK(chi_square_survival(-inf, 3) == 1.0);
+  CHECK(chi_square_survival(inf, 3) == 0.0);
+  CHECK(chi_square_survival(2000.0, 1) == 0.0);  // below the smallest double
+}
+
+// The 97.5 % normal quantile the intervals default to, against Boost.Math's.
+TEST_CASE("The default z is the 97.5 % normal quantile", "[report]") {
+  const double z = boost::math::quantile(boost::math::normal(), 0.975);
+  CHECK(kZ95 == Approx(z).epsilon(1e-15));
 }
 
 // Two bins: 6 of 10 held and 2 of 10. Pooled p = 0.4, so the expected held counts are 4 and 4,

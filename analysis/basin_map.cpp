@@ -7,26 +7,6 @@
 
 namespace eglider {
 
-const char* basin_class_name(BasinClass c) {
-  switch (c) {
-    case BasinClass::kHeld:
-      return "held";
-    case BasinClass::kImpact:
-      return "impact";
-    case BasinClass::kEscape:
-      return "escape";
-    case BasinClass::kCaptured:
-      return "captured";
-    case BasinClass::kOther:
-      return "other";
-    case BasinClass::kFailed:
-      return "failed";
-    case BasinClass::kInsideBody:
-    default:
-      return "inside_body";
-  }
-}
-
 BasinClass classify_basin_pixel(const SampleResult& result, Vec3 initial_m, double body_radius_m,
                                 const std::vector<Equilibrium>& equilibria, double capture_radius_m,
                                 int* captured_by) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/equilibria.h"
+#include "host/base/choice_table.h"
 #include "host/engine/sample_batch.h"
 #include "host/model/basin_grid.h"
 
@@ -22,7 +23,18 @@ enum class BasinClass : std::uint8_t {
   kInsideBody = 6,  // the pixel lies inside the body: not a state
 };
 constexpr int kBasinClassCount = 7;
-const char* basin_class_name(BasinClass c);
+// In code order: index k is class code k (the /basin/class `names` attribute).
+inline constexpr ChoiceTable<BasinClass, kBasinClassCount> kBasinClassNames{
+    {{"held", BasinClass::kHeld},
+     {"impact", BasinClass::kImpact},
+     {"escape", BasinClass::kEscape},
+     {"captured", BasinClass::kCaptured},
+     {"other", BasinClass::kOther},
+     {"failed", BasinClass::kFailed},
+     {"inside_body", BasinClass::kInsideBody}}};
+inline const char* basin_class_name(BasinClass c) {
+  return choice_name(kBasinClassNames, c).data();
+}
 
 struct BasinMap {
   BasinGrid grid;

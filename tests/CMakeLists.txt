@@ -50,6 +50,7 @@ if(EGLIDER_REPORT_HOST_TEST_SOURCES)
 endif()
 
 add_subdirectory(cli)
+add_subdirectory(layers)
 add_subdirectory(browser)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)

@@ -1,5 +1,6 @@
 #include "fields/formats/native_field_file.h"
 
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -154,30 +155,6 @@ void write_native(const FieldData& field, const std::string& path) {
 }
 
 }  // namespace
-
-const char* symmetry_name(FieldSymmetry symmetry) {
-  switch (symmetry) {
-    case FieldSymmetry::kNone:
-      return "none";
-    case FieldSymmetry::kMirrorY:
-      return "mirror-y";
-    case FieldSymmetry::kMirrorZ:
-      return "mirror-z";
-    case FieldSymmetry::kQuarterYZ:
-      return "quarter-yz";
-  }
-  return "none";
-}
-
-FieldSymmetry parse_symmetry(const std::string& name, const std::string& where) {
-  for (FieldSymmetry s : {FieldSymmetry::kNone, FieldSymmetry::kMirrorY, FieldSymmetry::kMirrorZ,
-                          FieldSymmetry::kQuarterYZ}) {
-    if (name == symmetry_name(s))
-      return s;
-  }
-  throw InputError(where + ": unknown symmetry '" + name +
-                   "' (valid: none, mirror-y, mirror-z, quarter-yz)");
-}
 
 bool is_native_field_file(const std::string& path) {
   if (!h5::is_hdf5_file(path))

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fields/field_data.h"
+#include "fields/field_symmetry.h"
 
 namespace eglider {
 
@@ -15,9 +16,5 @@ bool is_native_field_file(const std::string& path);
 FieldData read_native_field(const std::string& path);
 // Writes through a temporary file renamed into place: a failure leaves no partial file.
 void write_native_field(const FieldData& field, const std::string& path);
-
-const char* symmetry_name(FieldSymmetry symmetry);
-// Throws InputError naming `where` and the valid names.
-FieldSymmetry parse_symmetry(const std::string& name, const std::string& where);
 
 }  // namespace eglider

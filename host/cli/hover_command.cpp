@@ -10,6 +10,7 @@
 #include "host/base/did_you_mean.h"
 #include "host/base/errors.h"
 #include "host/cli/cli.h"
+#include "host/cli/option_values.h"
 #include "host/model/campaign_loader.h"
 #include "host/outputs/hover_file.h"
 
@@ -17,11 +18,10 @@ namespace eglider {
 namespace {
 
 double parse_number(const std::string& text, const std::string& option) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value))
+  const std::optional<double> value = finite_number(text);
+  if (!value)
     throw InputError(fmt::format("{}: '{}' is not a finite number", option, text));
-  return value;
+  return *value;
 }
 
 // "radius=R1,R2,..." -> the sweep's parameter and its values, each > 0.

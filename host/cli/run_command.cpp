@@ -14,6 +14,7 @@
 #include "host/base/output_header.h"
 #include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
+#include "host/cli/option_values.h"
 #include "host/cli/progress_reporter.h"
 #include "host/engine/campaign_runner.h"
 #include "host/model/campaign_loader.h"
@@ -23,14 +24,6 @@
 
 namespace eglider {
 namespace {
-
-BackendChoice backend_of(const std::string& name, BackendChoice campaign_choice) {
-  if (name == "cpu")
-    return BackendChoice::kCpu;
-  if (name == "gpu")
-    return BackendChoice::kGpu;
-  return campaign_choice;
-}
 
 nlohmann::ordered_json summary_json(const CampaignRun& run, const std::string& output) {
   nlohmann::ordered_json outcomes;
@@ -98,7 +91,7 @@ void add_run_command(CLI::App& app, RunOptions& o) {
 int run_run_command(const RunOptions& o) {
   CampaignSettings settings = load_campaign_or_default(o.campaign_path);
   RunRequest request;
-  request.backend = backend_of(o.backend, settings.campaign.backend);
+  request.backend = backend_option(o.backend, settings.campaign.backend);
   if (settings.basin && o.samples > 0) {
     throw InputError(
         "--samples: not used with a basin campaign (one sample per pixel of basin.resolution)");

@@ -14,6 +14,7 @@
 #include "analysis/zero_velocity_map.h"
 #include "host/base/errors.h"
 #include "host/cli/cli.h"
+#include "host/cli/option_values.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
 #include "host/outputs/zvc_file.h"
@@ -21,32 +22,15 @@
 namespace eglider {
 namespace {
 
-bool parse_number(const std::string& text, double* value) {
-  if (text.empty())
-    return false;
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtod(text.c_str(), &end);
-  return *end == '\0' && errno == 0 && std::isfinite(*value);
-}
-
-std::vector<std::string> split_commas(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, ','))
-    parts.push_back(part);
-  if (!text.empty() && text.back() == ',')
-    parts.push_back("");
-  return parts;
-}
-
 std::array<double, 4> parse_extent(const std::string& text) {
-  const std::vector<std::string> parts = split_commas(text);
+  const std::vector<std::string> parts = split_list(text);
   std::array<double, 4> extent{};
   bool ok = parts.size() == 4;
-  for (size_t k = 0; ok && k < 4; ++k)
-    ok = parse_number(parts[k], &extent[k]);
+  for (size_t k = 0; ok && k < 4; ++k) {
+    const std::optional<double> value = finite_number(parts[k]);
+    ok = value.has_value();
+    extent[k] = value.value_or(0.0);
+  }
   if (!ok || !(extent[0] < extent[1]) || !(extent[2] < extent[3]))
     throw InputError(fmt::format(
         "--extent '{}': expected 4 numbers X0,X1,Y0,Y1 (RIC metres along the plane's two axes) "
@@ -56,14 +40,14 @@ std::array<double, 4> parse_extent(const std::string& text) {
 }
 
 std::array<int, 2> parse_resolution(const std::string& text) {
-  const std::vector<std::string> parts = split_commas(text);
+  const std::vector<std::string> parts = split_list(text);
   std::array<int, 2> pixels{};
   bool ok = parts.size() == 2;
   for (size_t k = 0; ok && k < 2; ++k) {
-    double value = 0.0;
-    ok = parse_number(parts[k], &value) && value == std::floor(value) &&
-         value >= kMinMapResolution && value <= kMaxMapResolution;
-    pixels[k] = ok ? static_cast<int>(value) : 0;
+    const std::optional<double> value = finite_number(parts[k]);
+    ok = value && *value == std::floor(*value) && *value >= kMinMapResolution &&
+         *value <= kMaxMapResolution;
+    pixels[k] = ok ? static_cast<int>(*value) : 0;
   }
   if (!ok)
     throw InputError(
@@ -77,25 +61,16 @@ double charge_to_mass_of(const ZvcOptions& o, const CampaignSettings& settings) 
   if (o.charge.empty() == o.qm.empty())
     throw InputError(
         "give exactly one of --charge Q (coulomb; Q/M = Q / spacecraft.mass) and --qm Q/M (C/kg)");
-  double value = 0.0;
   if (!o.charge.empty()) {
-    if (!parse_number(o.charge, &value))
+    const std::optional<double> charge_C = finite_number(o.charge);
+    if (!charge_C)
       throw InputError("--charge '" + o.charge + "': expected a finite number of coulomb");
-    return value / settings.spacecraft.mass_kg;
+    return *charge_C / settings.spacecraft.mass_kg;
   }
-  if (!parse_number(o.qm, &value))
+  const std::optional<double> qm = finite_number(o.qm);
+  if (!qm)
     throw InputError("--qm '" + o.qm + "': expected a finite charge-to-mass ratio in C/kg");
-  return value;
-}
-
-BackendChoice backend_of(const std::string& name, BackendChoice campaign_choice) {
-  if (name == "cpu")
-    return BackendChoice::kCpu;
-  if (name == "gpu")
-    return BackendChoice::kGpu;
-  if (name == "auto")
-    return BackendChoice::kAuto;
-  return campaign_choice;
+  return *qm;
 }
 
 // JSON has no NaN: a map entirely inside the body has no range.
@@ -232,7 +207,7 @@ int run_zvc_command(const ZvcOptions& o) {
   const AnalysisModel model = make_analysis_model(settings);
   if (!extent_given)
     map_settings.extent_m = default_map_extent_m(model, map_settings.plane);
-  map_settings.backend = backend_of(o.backend, settings.campaign.backend);
+  map_settings.backend = backend_option(o.backend, settings.campaign.backend);
   map_settings.threads = o.threads;
 
   ZeroVelocityMap map = compute_zero_velocity_map(model, qm, map_settings);

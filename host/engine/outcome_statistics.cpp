@@ -33,24 +33,4 @@ OutcomeSummary summarize_outcomes(const std::vector<SampleResult>& results) {
   return summary_from_counts(counts);
 }
 
-const char* sample_outcome_name(SampleOutcome outcome) {
-  switch (outcome) {
-    case SampleOutcome::kHeld:
-      return "held";
-    case SampleOutcome::kLostHold:
-      return "lost_hold";
-    case SampleOutcome::kImpact:
-      return "impact";
-    case SampleOutcome::kEscape:
-      return "escape";
-    case SampleOutcome::kLeftField:
-      return "left_field";
-    case SampleOutcome::kNonFinite:
-      return "nonfinite";
-    case SampleOutcome::kIntegratorFailure:
-      return "integrator_failure";
-  }
-  return "unknown";
-}
-
 }  // namespace eglider

@@ -3,6 +3,7 @@
 #include <array>
 #include <vector>
 
+#include "host/engine/outcome_names.h"
 #include "kernels/engine/sample_result.h"
 
 namespace eglider {
@@ -25,6 +26,5 @@ struct OutcomeSummary {
 
 OutcomeSummary summarize_outcomes(const std::vector<SampleResult>& results);
 OutcomeSummary summary_from_counts(const std::array<long long, kSampleOutcomeCount>& counts);
-const char* sample_outcome_name(SampleOutcome outcome);
 
 }  // namespace eglider

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "host/base/errors.h"
+#include "fields/field_symmetry.h"
 #include "host/model/campaign_choices.h"
 #include "host/model/dispersion_parser.h"
 #include "host/model/toml_reader.h"
@@ -306,8 +307,7 @@ void parse_field_placement(const TomlTableReader& r, FieldSection& f) {
       r.fail(key, "only valid with field.source = \"file\" (synthetic models place themselves)");
   }
   f.symmetry = r.string("symmetry").value_or("");
-  if (!f.symmetry.empty() && f.symmetry != "none" && f.symmetry != "mirror-y" &&
-      f.symmetry != "mirror-z" && f.symmetry != "quarter-yz") {
+  if (!f.symmetry.empty() && !find_choice(kSymmetryChoices, f.symmetry)) {
     r.fail("symmetry", "must be one of \"none\", \"mirror-y\", \"mirror-z\", \"quarter-yz\"");
   }
   f.body_center_grid_m = r.vector3("body_center_grid");

@@ -15,7 +15,7 @@ HeliocentricOrbit make_heliocentric_orbit(const OrbitSection& orbit) {
   const double a_m = orbit.semi_major_axis_au * kAstronomicalUnit_m;
   const double n = orbit.period_days
                        ? 2.0 * kPi / (*orbit.period_days * kSecondsPerDay)
-                       : std::sqrt(kSunGravitationalParameter_m3_s2 / (a_m * a_m * a_m));
+                       : kepler_mean_motion_rad_s(kSunGravitationalParameter_m3_s2, a_m);
   const double theta0 = orbit.true_anomaly0_deg * kPi / 180.0;
   return {a_m, orbit.eccentricity, n, n * n * a_m * a_m * a_m,
           mean_from_true_anomaly(theta0, orbit.eccentricity)};
@@ -29,11 +29,9 @@ DynamicsModel make_dynamics_model(const CampaignSettings& s) {
   model.gravity = {GravityModelKind::kPointMass, s.body.mu_m3_s2};
 
   const OpticalCoefficients optical{s.spacecraft.c_abs, s.spacecraft.c_spec, s.spacecraft.c_diff};
-  const double area_m2 = constants::kPi * s.spacecraft.radius_m * s.spacecraft.radius_m;
-  const double pressure_1au_N_m2 = s.sun.flux_1au_W_m2 / constants::kSpeedOfLight_m_s;
   model.srp.enabled = s.spacecraft.srp == SrpChoice::kCannonball;
-  model.srp.acceleration_1au_m_s2 =
-      pressure_1au_N_m2 * area_m2 * cannonball_factor(optical) / s.spacecraft.mass_kg;
+  model.srp.acceleration_1au_m_s2 = cannonball_acceleration_1au_m_s2(
+      s.sun.flux_1au_W_m2, s.spacecraft.radius_m, s.spacecraft.mass_kg, optical);
   switch (s.sun.shadow) {
     case ShadowChoice::kNone:
       model.srp.shadow = ShadowModelKind::kNone;

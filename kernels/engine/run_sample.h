@@ -54,8 +54,8 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
   normalize_optical(draws.dispersed_mask, &c_abs, &c_spec, &c_diff);
   const double radius_m = p.scalar(T::kRadius, n.radius_m);
   model.srp.acceleration_1au_m_s2 =
-      s.srp_enabled ? s.flux_1au_W_m2 / constants::kSpeedOfLight_m_s * constants::kPi * radius_m *
-                          radius_m * cannonball_factor({c_abs, c_spec, c_diff}) / mass_kg
+      s.srp_enabled ? cannonball_acceleration_1au_m_s2(s.flux_1au_W_m2, radius_m, mass_kg,
+                                                       {c_abs, c_spec, c_diff})
                     : 0.0;
 
   HeliocentricOrbit& orbit = model.frame.orbit;
@@ -64,7 +64,7 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
     const double a_m = p.scalar(T::kSemiMajorAxisAu, 0.0) * constants::kAstronomicalUnit_m;
     orbit.semi_major_axis_m = a_m;
     orbit.sun_mu_m3_s2 = constants::kSunGravitationalParameter_m3_s2;
-    orbit.mean_motion_rad_s = std::sqrt(orbit.sun_mu_m3_s2 / (a_m * a_m * a_m));
+    orbit.mean_motion_rad_s = kepler_mean_motion_rad_s(orbit.sun_mu_m3_s2, a_m);
   }
   if (p.dispersed(T::kTrueAnomaly0Deg)) {
     orbit.mean_anomaly0_rad = mean_from_true_anomaly(

@@ -20,6 +20,12 @@ struct HeliocentricOrbit {
   double mean_anomaly0_rad;
 };
 
+// Kepler's third law: n = sqrt(mu / a^3).
+EGLIDER_HD double kepler_mean_motion_rad_s(double mu_m3_s2, double semi_major_axis_m) {
+  const double a = semi_major_axis_m;
+  return std::sqrt(mu_m3_s2 / (a * a * a));
+}
+
 struct FrameModel {
   FrameModelKind kind;
   HeliocentricOrbit orbit;

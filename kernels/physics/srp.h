@@ -34,6 +34,14 @@ EGLIDER_HD double cannonball_factor(OpticalCoefficients c) {
   return c.specular + 13.0 / 9.0 * c.diffuse + c.absorbed;
 }
 
+// |a| at 1 AU of a sphere of radius R and mass M (study eq. 25):
+// (Phi_1AU / c) pi R^2 (C_ps + 13/9 C_pd + C_pa) / M.
+EGLIDER_HD double cannonball_acceleration_1au_m_s2(double flux_1au_W_m2, double radius_m,
+                                                   double mass_kg, OpticalCoefficients c) {
+  return flux_1au_W_m2 / constants::kSpeedOfLight_m_s * constants::kPi * radius_m * radius_m *
+         cannonball_factor(c) / mass_kg;
+}
+
 // Force (N) on one flat facet of area A with outward normal n; s points toward the Sun.
 EGLIDER_HD Vec3 facet_srp_force_N(double pressure_N_m2, double area_m2, Vec3 normal, Vec3 sun_dir,
                                   OpticalCoefficients c) {

@@ -1,0 +1,2 @@
+#pragma once
+// The fixture's top layer: includes nothing.

@@ -1,5 +1,10 @@
 include(Catch)
 
+# Code the tests share: tests/support/ (campaign TOML fixtures; temp_dir.h is header-only).
+add_library(eglider_test_support STATIC support/campaign_fixture.cpp)
+target_include_directories(eglider_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_features(eglider_test_support PUBLIC cxx_std_17)
+
 # One Catch2 executable per area; every TEST_CASE becomes a ctest test. --warn NoTests makes an
 # executable whose filter matches nothing fail instead of passing silently.
 function(eglider_add_catch_test name)
@@ -17,7 +22,7 @@ eglider_add_catch_test(physics_tests SOURCES ${EGLIDER_PHYSICS_TEST_SOURCES}
 
 file(GLOB EGLIDER_CAMPAIGN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp)
 eglider_add_catch_test(campaign_tests SOURCES ${EGLIDER_CAMPAIGN_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_host eglider_test_support)
 
 file(GLOB EGLIDER_FIELD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fields/*.cpp)
 eglider_add_catch_test(fields_tests SOURCES ${EGLIDER_FIELD_TEST_SOURCES}
@@ -25,15 +30,15 @@ eglider_add_catch_test(fields_tests SOURCES ${EGLIDER_FIELD_TEST_SOURCES}
 
 file(GLOB EGLIDER_DISPERSION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dispersion/*.cpp)
 eglider_add_catch_test(dispersion_tests SOURCES ${EGLIDER_DISPERSION_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_host eglider_test_support)
 
 file(GLOB EGLIDER_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp)
 eglider_add_catch_test(engine_tests SOURCES ${EGLIDER_ENGINE_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_host eglider_test_support)
 
 file(GLOB EGLIDER_ANALYSIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 eglider_add_catch_test(analysis_tests SOURCES ${EGLIDER_ANALYSIS_TEST_SOURCES}
-                       LIBRARIES eglider_host)
+                       LIBRARIES eglider_host eglider_test_support)
 
 # The SVG plotting module alone; zlib to inflate the PNGs it writes.
 file(GLOB EGLIDER_REPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
@@ -44,7 +49,7 @@ file(GLOB EGLIDER_REPORT_HOST_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/report/host/*.cpp)
 if(EGLIDER_REPORT_HOST_TEST_SOURCES)
   eglider_add_catch_test(report_host_tests SOURCES ${EGLIDER_REPORT_HOST_TEST_SOURCES}
-                         LIBRARIES eglider_host)
+                         LIBRARIES eglider_host eglider_test_support)
 endif()
 
 add_subdirectory(cli)

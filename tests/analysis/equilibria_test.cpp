@@ -11,6 +11,7 @@
 #include "analysis/equilibria.h"
 #include "fields/synthetic/synthetic_registry.h"
 #include "host/campaign/campaign_loader.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
@@ -47,30 +48,23 @@ std::vector<Equilibrium> search(const AnalysisModel& model, double qm, int threa
   return find_equilibria(model, qm, settings);
 }
 
-AnalysisModel model_of(const std::string& toml) {
-  return make_analysis_model(parse_campaign_toml(toml, "equilibria_test.toml"));
+AnalysisModel model_of(const testing::CampaignToml& campaign) {
+  return make_analysis_model(parse_campaign_toml(campaign.str(), "equilibria_test.toml"));
 }
 
-const std::string kBody = R"(
-[body]
-mu = 0.0017
-radius = 14.0
-[initial]
-position = [-30.0, 0.0, 0.0]
-[propagation]
-duration = 3600.0
-)";
+// The study's asteroid and spacecraft (Tables 1-2) at 365.25 days per orbit.
+testing::CampaignToml study_campaign() {
+  return testing::CampaignToml::minimal()
+      .set("orbit", "period_days", 365.25)
+      .set("initial", "position", {-30.0, 0.0, 0.0})
+      .set("propagation", "duration", 3600.0);
+}
 
-const std::string kStudySpacecraft = R"(
-[orbit]
-period_days = 365.25
-[spacecraft]
-mass = 1.33
-radius = 0.065
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-)";
+// The study's spacecraft without SRP, so without its optical coefficients.
+testing::CampaignToml without_srp(testing::CampaignToml campaign) {
+  campaign.replace_section("spacecraft", {{"mass", 1.33}, {"radius", 0.065}, {"srp", "none"}});
+  return campaign;
+}
 
 TEST_CASE("Q = 0 dark-side equilibrium of the reference case", "[equilibria]") {
   const AnalysisModel model = make_analysis_model(
@@ -101,8 +95,7 @@ TEST_CASE("Q = 0 dark-side equilibrium of the reference case", "[equilibria]") {
 TEST_CASE("Hill L1 and L2 without field or SRP, and nothing else", "[equilibria]") {
   // No period: N from Kepler's third law at 1 AU, as physics_refs.md section 6 quotes the Hill
   // radius (mu/(3 N^2))^(1/3) = 2426.968 m. GM_sun and the AU are the IAU nominal values.
-  const AnalysisModel model =
-      model_of(kBody + "[spacecraft]\nmass = 1.33\nradius = 0.065\nsrp = \"none\"\n");
+  const AnalysisModel model = model_of(without_srp(study_campaign()).remove_section("orbit"));
   const double n = std::sqrt(1.32712440018e20 / std::pow(1.495978707e11, 3));
   const double hill = std::cbrt(kMu / (3.0 * n * n));
   CHECK(hill == Approx(2426.968).epsilon(1e-6));
@@ -127,17 +120,14 @@ TEST_CASE("Hill L1 and L2 without field or SRP, and nothing else", "[equilibria]
 
 // The debye-sphere field (two-term profile) on a fine full grid along the sub-solar line from x0
 // to x1, 1 m across; E and phi stored at the nodes.
-std::string debye_campaign(double x0_m, double x1_m, double spacing_m) {
-  return kBody + kStudySpacecraft + R"(
-[field]
-source = "synthetic"
-model = "debye-sphere"
-parameters = { profile = "two-term" }
-grid = "full"
-grid_extent = [)" +
-         std::to_string(x0_m) + ", " + std::to_string(x1_m) + R"(, -0.5, 0.5, -0.5, 0.5]
-grid_spacing = )" +
-         std::to_string(spacing_m) + "\n";
+testing::CampaignToml debye_campaign(double x0_m, double x1_m, double spacing_m) {
+  return study_campaign().set("field",
+                              {{"source", "synthetic"},
+                               {"model", "debye-sphere"},
+                               {"parameters", testing::TomlValue::table({{"profile", "two-term"}})},
+                               {"grid", "full"},
+                               {"grid_extent", {x0_m, x1_m, -0.5, 0.5, -0.5, 0.5}},
+                               {"grid_spacing", spacing_m}});
 }
 
 TEST_CASE("Trace identity tr H = -2 N^2 + (Q/M) lap phi on the debye-sphere field",
@@ -219,9 +209,8 @@ TEST_CASE("A root the field would put inside the body is not reported", "[equili
   // A uniform E = 1 V/m along x and no SRP: on +x, -mu/x^2 + (Q/M) E + 3 N^2 x = 0. Q/M = mu/r0^2
   // puts the root near x = r0; the far root where tides balance (Q/M) E lies beyond 100 km.
   const AnalysisModel model =
-      model_of(kBody + "[orbit]\nperiod_days = 365.25\n[spacecraft]\nmass = 1.33\n" +
-               "radius = 0.065\nsrp = \"none\"\n[field]\nsource = \"uniform\"\n" +
-               "uniform = [1.0, 0.0, 0.0]\n");
+      model_of(without_srp(study_campaign())
+                   .set("field", {{"source", "uniform"}, {"uniform", {1.0, 0.0, 0.0}}}));
   CHECK(search(model, kMu / (10.0 * 10.0)).empty());  // the root at ~10 m < R = 14 m
   const double qm = kMu / (20.0 * 20.0);
   const std::vector<Equilibrium> found = search(model, qm);

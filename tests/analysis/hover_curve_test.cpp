@@ -13,6 +13,7 @@
 #include "host/cli/hover_output.h"
 #include "host/io/hdf5.h"
 #include "kernels/physics/constants.h"
+#include "tests/support/campaign_fixture.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {
@@ -46,29 +47,18 @@ CampaignSettings campaign(const std::string& name) {
 constexpr double kE0 = 0.05;   // V/m
 constexpr double kGxx = 2e-4;  // V/m^2
 CampaignSettings linear_field_campaign() {
-  return parse_campaign_toml(R"(
-[body]
-mu = 0.0017
-radius = 14.0
-[spacecraft]
-mass = 1.33
-radius = 0.065
-charge_to_mass = -1e-5
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-[orbit]
-period_days = 365.25
-[field]
-source = "synthetic"
-model = "linear"
-parameters = { e0_V_m = [0.05, 0.0, 0.0], gradient_V_m2 = [[2e-4, 0, 0], [0, -1e-4, 0], [0, 0, -1e-4]] }
-[initial]
-position = [-42.0, 0.0, 0.0]
-[propagation]
-duration = 600.0
-)",
-                             "<linear-field test>");
+  const testing::TomlValue parameters =
+      testing::TomlValue::table({{"e0_V_m", {kE0, 0.0, 0.0}},
+                                 {"gradient_V_m2", {{kGxx, 0, 0}, {0, -1e-4, 0}, {0, 0, -1e-4}}}});
+  const std::string text =
+      testing::CampaignToml::minimal()
+          .set("spacecraft", "charge_to_mass", -1e-5)
+          .set("orbit", "period_days", 365.25)
+          .set("field", {{"source", "synthetic"}, {"model", "linear"}, {"parameters", parameters}})
+          .set("initial", "position", {-42.0, 0.0, 0.0})
+          .set("propagation", "duration", 600.0)
+          .str();
+  return parse_campaign_toml(text, "<linear-field test>");
 }
 
 void check_identity(const std::vector<HoverRow>& rows, double n, double srp, int min_rows) {

@@ -13,6 +13,7 @@
 #include "host/campaign/campaign_loader.h"
 #include "host/io/hdf5.h"
 #include "kernels/physics/constants.h"
+#include "tests/support/campaign_fixture.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {
@@ -20,37 +21,17 @@ namespace {
 
 // The reference asteroid and spacecraft (study Tables 1-2) at 1 AU, N from a 365.25-day year
 // or, with `orbit` empty, from Kepler's third law at 1 AU.
-std::string campaign_toml(const std::string& srp, const std::string& field,
-                          const std::string& orbit) {
-  return R"(
-[body]
-mu = 0.0017
-radius = 14.0
-[orbit]
-semi_major_axis_au = 1.0
-)" + orbit +
-         R"(
-[spacecraft]
-mass = 1.33
-radius = 0.065
-srp = ")" +
-         srp + R"("
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-[field]
-)" + field +
-         R"(
-[initial]
-position = [-42.0, 0.0, 0.0]
-[propagation]
-duration = 1.0
-)";
-}
-
-AnalysisModel model_of(const std::string& srp, const std::string& field,
-                       const std::string& orbit = "period_days = 365.25") {
-  return make_analysis_model(parse_campaign_toml(campaign_toml(srp, field, orbit), "<test>"));
+AnalysisModel model_of(const std::string& srp, const testing::TomlKeys& field,
+                       const testing::TomlKeys& orbit = {{"period_days", 365.25}}) {
+  const std::string text = testing::CampaignToml::minimal()
+                               .set("orbit", "semi_major_axis_au", 1.0)
+                               .set("orbit", orbit)
+                               .set("spacecraft", "srp", srp)
+                               .set("field", field)
+                               .set("initial", "position", {-42.0, 0.0, 0.0})
+                               .set("propagation", "duration", 1.0)
+                               .str();
+  return make_analysis_model(parse_campaign_toml(text, "<test>"));
 }
 
 const double kMu = 0.0017;
@@ -80,8 +61,8 @@ Vec3 pixel_position(const ZeroVelocityMap& map, int i, int j) {
 TEST_CASE("U of a uniform field equals the closed form of eq. 37 at every pixel", "[zvc]") {
   const Vec3 e{0.1, -0.02, 0.05};
   const double qm = -1e-5;
-  const AnalysisModel model = model_of("cannonball", R"(source = "uniform"
-uniform = [0.1, -0.02, 0.05])");
+  const AnalysisModel model =
+      model_of("cannonball", {{"source", "uniform"}, {"uniform", {0.1, -0.02, 0.05}}});
   // An xz plane at y = 7 m on a 10 m lattice (x = -60 .. 60, z = -40 .. 40): every node lands
   // on a whole number of metres, e.g. (-40, 7, 0) and (30, 7, -20).
   const ZeroVelocityMap map = compute_zero_velocity_map(
@@ -114,7 +95,7 @@ uniform = [0.1, -0.02, 0.05])");
 }
 
 TEST_CASE("Pixels inside the body are NaN and flagged, and only those", "[zvc]") {
-  const AnalysisModel model = model_of("cannonball", R"(source = "none")");
+  const AnalysisModel model = model_of("cannonball", {{"source", "none"}});
   // 2 m lattice over +-20 m: (0, 0), (-12, 6) (r = 13.4) inside; (14, 0) on the sphere is outside
   // (r < R is the test); (10, 10) (r = 14.1) outside.
   const ZeroVelocityMap map = compute_zero_velocity_map(
@@ -136,8 +117,8 @@ TEST_CASE("Pixels inside the body are NaN and flagged, and only those", "[zvc]")
 }
 
 TEST_CASE("Pixels outside the study grid use the zero field and are flagged", "[zvc]") {
-  const AnalysisModel model = model_of("cannonball", R"(source = "synthetic"
-model = "pic-like")");
+  const AnalysisModel model =
+      model_of("cannonball", {{"source", "synthetic"}, {"model", "pic-like"}});
   const auto region = default_analysis_region_m(model);  // x -56 .. 112, y and z -42 .. 42
   CHECK(default_map_extent_m(model, MapPlane::kXY) ==
         std::array<double, 4>{region[0], region[1], region[2], region[3]});
@@ -164,8 +145,8 @@ model = "pic-like")");
 }
 
 TEST_CASE("The CPU map is identical for any thread count", "[zvc]") {
-  const AnalysisModel model = model_of("cannonball", R"(source = "synthetic"
-model = "pic-like")");
+  const AnalysisModel model =
+      model_of("cannonball", {{"source", "synthetic"}, {"model", "pic-like"}});
   const auto extent = default_map_extent_m(model, MapPlane::kXZ);
   const ZeroVelocityMap one = compute_zero_velocity_map(
       model, -6.5642e-5, cpu_settings(MapPlane::kXZ, 3.3, extent, 97, 61, 1));
@@ -187,7 +168,7 @@ TEST_CASE("The Hill points are marked on a field-free map as unstable", "[zvc]")
   // No field, no SRP: U = -mu/r - N^2/2 (3x^2 - z^2), stationary at x = +-(mu / 3N^2)^(1/3)
   // (2426.968 m with Kepler's N at 1 AU, physics_refs.md section 6), where U = -3/2 mu/|x| and
   // so C = 2U = -3 mu/|x|.
-  const AnalysisModel model = model_of("none", R"(source = "none")", "");
+  const AnalysisModel model = model_of("none", {{"source", "none"}}, {});
   const double n = std::sqrt(constants::kSunGravitationalParameter_m3_s2 /
                              std::pow(constants::kAstronomicalUnit_m, 3));
   ZeroVelocityMap map = compute_zero_velocity_map(
@@ -209,7 +190,7 @@ TEST_CASE("The Hill points are marked on a field-free map as unstable", "[zvc]")
 }
 
 TEST_CASE("The HDF5 file holds the map, its axes, the mask and the equilibria", "[zvc]") {
-  const AnalysisModel model = model_of("none", R"(source = "none")", "");
+  const AnalysisModel model = model_of("none", {{"source", "none"}}, {});
   ZeroVelocityMap map = compute_zero_velocity_map(
       model, 0.0, cpu_settings(MapPlane::kXZ, 0.0, {-3000, 3000, -1000, 1000}, 31, 11));
   mark_equilibria(model, 2, &map);
@@ -252,7 +233,7 @@ TEST_CASE("The HDF5 file holds the map, its axes, the mask and the equilibria", 
 }
 
 TEST_CASE("Bad map settings are refused naming the option", "[zvc]") {
-  const AnalysisModel model = model_of("none", R"(source = "none")");
+  const AnalysisModel model = model_of("none", {{"source", "none"}});
   auto s = cpu_settings(MapPlane::kXY, 0.0, {-10, 10, -10, 10}, 1, 8);
   CHECK_THROWS_WITH(compute_zero_velocity_map(model, 0.0, s), Catch::Contains("--resolution"));
   s.columns = 16385;

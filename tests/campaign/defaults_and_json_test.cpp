@@ -2,29 +2,24 @@
 #include <catch2/catch.hpp>
 
 #include "host/campaign/campaign_loader.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
 
-// Only the required keys.
-const std::string kMinimal = R"(
-[body]
-mu = 0.0017
-radius = 14
-[spacecraft]
-mass = 2
-radius = 0.065
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-[initial]
-position = [-42, 0, 0]
-[propagation]
-duration = 3600
-)";
+using testing::CampaignToml;
+
+// Only the required keys, the numbers written as TOML integers where they can be.
+CampaignToml minimal() {
+  return CampaignToml::minimal()
+      .set("body", "radius", 14)
+      .set("spacecraft", "mass", 2)
+      .set("initial", "position", {-42, 0, 0})
+      .set("propagation", "duration", 3600);
+}
 
 TEST_CASE("defaults fill every key the file leaves out", "[campaign]") {
-  const CampaignSettings s = parse_campaign_toml(kMinimal, "minimal.toml");
+  const CampaignSettings s = parse_campaign_toml(minimal().str(), "minimal.toml");
   CHECK(s.source_path == "minimal.toml");
   CHECK(s.campaign.name == "unnamed");
   CHECK(s.campaign.samples == 1000);
@@ -63,19 +58,12 @@ TEST_CASE("defaults fill every key the file leaves out", "[campaign]") {
 }
 
 TEST_CASE("without SRP the optical coefficients default to a black body", "[campaign]") {
-  const std::string text = R"(
-[body]
-mu = 0.0017
-radius = 14
-[spacecraft]
-mass = 1.33
-radius = 0.065
-srp = "none"
-[initial]
-position = [100, 0, 0]
-[propagation]
-duration = 10
-)";
+  const std::string text =
+      minimal()
+          .replace_section("spacecraft", {{"mass", 1.33}, {"radius", 0.065}, {"srp", "none"}})
+          .set("initial", "position", {100, 0, 0})
+          .set("propagation", "duration", 10)
+          .str();
   const CampaignSettings s = parse_campaign_toml(text, "none.toml");
   CHECK(s.spacecraft.srp == SrpChoice::kNone);
   CHECK(s.spacecraft.c_abs == 1.0);
@@ -84,67 +72,47 @@ duration = 10
 }
 
 TEST_CASE("charge and charge_to_mass resolve each other", "[campaign]") {
-  std::string text = kMinimal;
-  text.replace(text.find("mass = 2"), 8, "mass = 2\ncharge_to_mass = -1e-5");
-  const CampaignSettings s = parse_campaign_toml(text, "ratio.toml");
+  const CampaignSettings s =
+      parse_campaign_toml(minimal().set("spacecraft", "charge_to_mass", -1e-5).str(), "ratio.toml");
   CHECK(s.spacecraft.charge_to_mass_C_kg == -1e-5);
   CHECK(s.spacecraft.charge_C == Approx(-2e-5));
 
-  text = kMinimal;
-  text.replace(text.find("mass = 2"), 8, "mass = 2\ncharge = 3e-6");
-  const CampaignSettings t = parse_campaign_toml(text, "charge.toml");
+  const CampaignSettings t =
+      parse_campaign_toml(minimal().set("spacecraft", "charge", 3e-6).str(), "charge.toml");
   CHECK(t.spacecraft.charge_C == 3e-6);
   CHECK(t.spacecraft.charge_to_mass_C_kg == Approx(1.5e-6));
 }
 
 TEST_CASE("field.file is resolved relative to the campaign file", "[campaign]") {
-  const CampaignSettings relative =
-      parse_campaign_toml(kMinimal + "[field]\nsource = \"file\"\nfile = \"../fields/sheath.h5\"\n",
-                          "campaigns/run/x.toml");
+  const CampaignSettings relative = parse_campaign_toml(
+      minimal().set("field", {{"source", "file"}, {"file", "../fields/sheath.h5"}}).str(),
+      "campaigns/run/x.toml");
   CHECK(relative.field.source == FieldSourceChoice::kFile);
   CHECK(relative.field.file == "campaigns/fields/sheath.h5");
 
   const CampaignSettings absolute = parse_campaign_toml(
-      kMinimal + "[field]\nsource = \"file\"\nfile = \"/data/sheath.h5\"\n", "campaigns/x.toml");
+      minimal().set("field", {{"source", "file"}, {"file", "/data/sheath.h5"}}).str(),
+      "campaigns/x.toml");
   CHECK(absolute.field.file == "/data/sheath.h5");
 
   const CampaignSettings synthetic = parse_campaign_toml(
-      kMinimal + "[field]\nsource = \"synthetic\"\nmodel = \"debye-sheath\"\n", "x.toml");
+      minimal().set("field", {{"source", "synthetic"}, {"model", "debye-sheath"}}).str(), "x.toml");
   CHECK(synthetic.field.source == FieldSourceChoice::kSynthetic);
   CHECK(synthetic.field.model == "debye-sheath");
 }
 
 TEST_CASE("dispersion parameters are expanded and the mean filled in", "[campaign]") {
-  const std::string text = kMinimal + R"(
-[[dispersion]]
-target = "initial.position"
-distribution = "uniform"
-low = -50
-high = [-40, 1, 1]
-
-[[dispersion]]
-target = "spacecraft.mass"
-distribution = "lognormal"
-sigma = 0.1
-
-[[dispersion]]
-target = "initial.velocity"
-distribution = "list"
-values = [[0, 0, 0], [1e-3, 0, 0]]
-
-[[dispersion]]
-target = "field.scale"
-distribution = "truncated_normal"
-sigma = 0.2
-low = 0.5
-high = 1.5
-
-[[dispersion]]
-target = "spacecraft.charge_to_mass"
-distribution = "normal"
-mean = -1e-5
-sigma = 1e-6
-)";
+  // The tables start on line 16, each after a blank line.
+  const std::string text =
+      minimal()
+          .blank_line_between_tables()
+          .add_dispersion("initial.position", "uniform", {{"low", -50}, {"high", {-40, 1, 1}}})
+          .add_dispersion("spacecraft.mass", "lognormal", {{"sigma", 0.1}})
+          .add_dispersion("initial.velocity", "list", {{"values", {{0, 0, 0}, {1e-3, 0, 0}}}})
+          .add_dispersion("field.scale", "truncated_normal",
+                          {{"sigma", 0.2}, {"low", 0.5}, {"high", 1.5}})
+          .add_dispersion("spacecraft.charge_to_mass", "normal", {{"mean", -1e-5}, {"sigma", 1e-6}})
+          .str();
   const CampaignSettings s = parse_campaign_toml(text, "disp.toml");
   REQUIRE(s.dispersions.size() == 5);
 
@@ -209,15 +177,11 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
 
 TEST_CASE("campaign_to_json writes field keys and vector list values as in the file",
           "[campaign]") {
-  const std::string text = kMinimal + R"(
-[field]
-source = "uniform"
-uniform = [0.1, 0, 0]
-[[dispersion]]
-target = "initial.velocity"
-distribution = "list"
-values = [[0, 0, 0], [1e-3, 0, 0]]
-)";
+  const std::string text =
+      minimal()
+          .set("field", {{"source", "uniform"}, {"uniform", {0.1, 0, 0}}})
+          .add_dispersion("initial.velocity", "list", {{"values", {{0, 0, 0}, {1e-3, 0, 0}}}})
+          .str();
   const nlohmann::json json = campaign_to_json(parse_campaign_toml(text, "x.toml"));
   CHECK(json["orbit"]["period_days"].is_null());
   CHECK(json["field"] == nlohmann::json{{"source", "uniform"},

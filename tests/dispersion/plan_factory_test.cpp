@@ -3,37 +3,29 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include "host/campaign/campaign_loader.h"
 #include "host/campaign/dispersion_plan_factory.h"
 #include "host/campaign/dispersion_targets.h"
 #include "host/common/errors.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
 
-// Dispersion tables start on line 18.
-const std::string kBase = R"(
-[campaign]
-samples = 100
-[body]
-mu = 0.0017
-radius = 14
-[spacecraft]
-mass = 2
-radius = 0.065
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-[initial]
-position = [-42, 0, 0]
-[propagation]
-duration = 3600
+using testing::DispersionTable;
 
-)";
-
-CampaignSettings settings_with(const std::string& dispersions) {
-  return parse_campaign_toml(kBase + dispersions, "plan.toml");
+// Two lines more than the minimal campaign: the dispersion tables start on line 18, back to back.
+CampaignSettings settings_with(const std::vector<DispersionTable>& dispersions) {
+  const std::string text = testing::CampaignToml::minimal()
+                               .set("campaign", "samples", 100)
+                               .set("spacecraft", "mass", 2)
+                               .set("initial", "position", {-42, 0, 0})
+                               .set("propagation", "duration", 3600)
+                               .add_dispersions(dispersions)
+                               .str();
+  return parse_campaign_toml(text, "plan.toml");
 }
 
 TEST_CASE("every dispersion target has an id, a name and a matching dimension", "[dispersion]") {
@@ -51,36 +43,14 @@ TEST_CASE("every dispersion target has an id, a name and a matching dimension", 
 }
 
 TEST_CASE("the plan holds each table's resolved parameters", "[dispersion]") {
-  const CampaignSettings s = settings_with(R"(
-[[dispersion]]
-target = "initial.position"
-distribution = "normal"
-covariance = [[4, 2, 0], [2, 2, 0], [0, 0, 0]]
-[[dispersion]]
-target = "spacecraft.mass"
-distribution = "lognormal"
-sigma = 0.1
-latin_hypercube = true
-[[dispersion]]
-target = "initial.velocity"
-distribution = "list"
-values = [[0, 0, 0], [1e-3, 2e-3, 3e-3]]
-[[dispersion]]
-target = "field.scale"
-distribution = "truncated_normal"
-sigma = 0.2
-low = 0.5
-high = 1.5
-[[dispersion]]
-target = "spacecraft.c_abs"
-distribution = "list"
-values = [0.1, 0.2, 0.3]
-[[dispersion]]
-target = "spacecraft.charge"
-distribution = "uniform"
-low = -1e-7
-high = 1e-7
-)");
+  const CampaignSettings s = settings_with({
+      {"initial.position", "normal", {{"covariance", {{4, 2, 0}, {2, 2, 0}, {0, 0, 0}}}}},
+      {"spacecraft.mass", "lognormal", {{"sigma", 0.1}, {"latin_hypercube", true}}},
+      {"initial.velocity", "list", {{"values", {{0, 0, 0}, {1e-3, 2e-3, 3e-3}}}}},
+      {"field.scale", "truncated_normal", {{"sigma", 0.2}, {"low", 0.5}, {"high", 1.5}}},
+      {"spacecraft.c_abs", "list", {{"values", {0.1, 0.2, 0.3}}}},
+      {"spacecraft.charge", "uniform", {{"low", -1e-7}, {"high", 1e-7}}},
+  });
   const DispersionPlan plan = make_dispersion_plan(s, 500, 99);
   CHECK(plan.seed == 99);
   CHECK(plan.sample_count == 500);
@@ -136,51 +106,34 @@ high = 1e-7
 }
 
 TEST_CASE("latin_hypercube is an optional boolean of every distribution", "[dispersion]") {
-  const CampaignSettings s = settings_with(R"(
-[[dispersion]]
-target = "spacecraft.mass"
-distribution = "normal"
-sigma = 0.1
-[[dispersion]]
-target = "spacecraft.radius"
-distribution = "uniform"
-low = 0.06
-high = 0.07
-latin_hypercube = false
-[[dispersion]]
-target = "initial.velocity"
-distribution = "list"
-values = [[0, 0, 0]]
-latin_hypercube = true
-)");
+  const CampaignSettings s = settings_with({
+      {"spacecraft.mass", "normal", {{"sigma", 0.1}}},
+      {"spacecraft.radius", "uniform", {{"low", 0.06}, {"high", 0.07}, {"latin_hypercube", false}}},
+      {"initial.velocity", "list", {{"values", {{0, 0, 0}}}, {"latin_hypercube", true}}},
+  });
   CHECK_FALSE(s.dispersions[0].latin_hypercube);
   CHECK_FALSE(s.dispersions[1].latin_hypercube);
   CHECK(s.dispersions[2].latin_hypercube);
-  CHECK_THROWS_WITH(settings_with("[[dispersion]]\ntarget = \"spacecraft.mass\"\n"
-                                  "distribution = \"normal\"\nsigma = 0.1\n"
-                                  "latin_hypercube = \"yes\"\n"),
-                    "plan.toml:22: dispersion[1].latin_hypercube: expected true or false (got "
-                    "\"yes\")");
+  CHECK_THROWS_WITH(
+      settings_with({{"spacecraft.mass", "normal", {{"sigma", 0.1}, {"latin_hypercube", "yes"}}}}),
+      "plan.toml:22: dispersion[1].latin_hypercube: expected true or false (got "
+      "\"yes\")");
 }
 
 TEST_CASE("plans beyond the POD limits are refused, naming the table", "[dispersion]") {
   SECTION("list values") {
-    std::string many = "[";
+    std::vector<double> many;
     for (int i = 0; i < 200; ++i)
-      many += (i > 0 ? ", " : "") + std::to_string(i);
-    many += "]";
-    const CampaignSettings s = settings_with(
-        "[[dispersion]]\ntarget = \"spacecraft.charge\"\ndistribution = \"list\"\nvalues = " +
-        many + "\n[[dispersion]]\ntarget = \"spacecraft.mass\"\ndistribution = \"list\"\n" +
-        "values = " + many + "\n");
+      many.push_back(i);
+    const CampaignSettings s = settings_with({{"spacecraft.charge", "list", {{"values", many}}},
+                                              {"spacecraft.mass", "list", {{"values", many}}}});
     CHECK_THROWS_MATCHES(make_dispersion_plan(s, 100, 1), InputError,
                          Catch::Message("plan.toml:22: dispersion[2]: the list values of all "
                                         "[[dispersion]] tables exceed the limit of 256 numbers "
                                         "(a 3-vector counts 3): this table brings them to 400"));
   }
   SECTION("table count") {
-    CampaignSettings s = settings_with(
-        "[[dispersion]]\ntarget = \"spacecraft.mass\"\ndistribution = \"normal\"\nsigma = 0.1\n");
+    CampaignSettings s = settings_with({{"spacecraft.mass", "normal", {{"sigma", 0.1}}}});
     for (int i = 1; i <= kMaxDispersions; ++i) {
       DispersionSpec spec = s.dispersions[0];
       spec.line = 100 + i;
@@ -191,9 +144,8 @@ TEST_CASE("plans beyond the POD limits are refused, naming the table", "[dispers
                                         "[[dispersion]] tables per campaign (got 17)"));
   }
   SECTION("latin_hypercube sample count") {
-    const CampaignSettings s = settings_with(
-        "[[dispersion]]\ntarget = \"spacecraft.mass\"\ndistribution = \"normal\"\nsigma = 0.1\n"
-        "latin_hypercube = true\n");
+    const CampaignSettings s =
+        settings_with({{"spacecraft.mass", "normal", {{"sigma", 0.1}, {"latin_hypercube", true}}}});
     CHECK_NOTHROW(make_dispersion_plan(s, 1, 1));
     CHECK_NOTHROW(make_dispersion_plan(s, kMaxLatinHypercubeSamples, 1));
     CHECK_THROWS_MATCHES(make_dispersion_plan(s, 0, 1), InputError,
@@ -204,21 +156,19 @@ TEST_CASE("plans beyond the POD limits are refused, naming the table", "[dispers
 }
 
 TEST_CASE("truncated normals that cannot be drawn are refused", "[dispersion]") {
-  const auto truncated = [](const std::string& parameters) {
+  const auto truncated = [](double sigma, double low, double high) {
     return settings_with(
-        "[[dispersion]]\ntarget = \"field.scale\"\n"
-        "distribution = \"truncated_normal\"\n" +
-        parameters);
+        {{"field.scale", "truncated_normal", {{"sigma", sigma}, {"low", low}, {"high", high}}}});
   };
-  CHECK_NOTHROW(make_dispersion_plan(truncated("sigma = 0.01\nlow = 1.3\nhigh = 1.4\n"), 10, 1));
+  CHECK_NOTHROW(make_dispersion_plan(truncated(0.01, 1.3, 1.4), 10, 1));
   CHECK_THROWS_MATCHES(
-      make_dispersion_plan(truncated("sigma = 0.01\nlow = 1.4\nhigh = 1.5\n"), 10, 1), InputError,
+      make_dispersion_plan(truncated(0.01, 1.4, 1.5), 10, 1), InputError,
       Catch::Message("plan.toml:18: dispersion[1]: [low, high] = [1.4, 1.5] lies more than 37 "
                      "sigma from the mean 1 (sigma 0.01): N(mean, sigma^2) gives it no "
                      "representable probability"));
-  CHECK_NOTHROW(make_dispersion_plan(truncated("sigma = 0\nlow = 0.5\nhigh = 1.5\n"), 10, 1));
+  CHECK_NOTHROW(make_dispersion_plan(truncated(0, 0.5, 1.5), 10, 1));
   CHECK_THROWS_MATCHES(
-      make_dispersion_plan(truncated("sigma = 0\nlow = 1.5\nhigh = 2.5\n"), 10, 1), InputError,
+      make_dispersion_plan(truncated(0, 1.5, 2.5), 10, 1), InputError,
       Catch::Message("plan.toml:18: dispersion[1]: sigma = 0 puts every draw at the mean 1, "
                      "outside [low, high] = [1.5, 2.5]"));
 }

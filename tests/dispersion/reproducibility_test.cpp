@@ -11,85 +11,43 @@
 #include "host/campaign/campaign_loader.h"
 #include "host/campaign/dispersion_plan_factory.h"
 #include "kernels/dispersion/draw_sample.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
 
-const std::string kBase = R"(
-[campaign]
-samples = 5000
-seed = 31
-[body]
-mu = 0.0017
-radius = 14
-[spacecraft]
-mass = 1.33
-radius = 0.065
-charge_to_mass = -1e-5
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-[initial]
-position = [177.453, 0, 0]
-[propagation]
-duration = 3600
-)";
+using testing::DispersionTable;
+using Tables = std::vector<DispersionTable>;
 
-const std::string kPosition = R"(
-[[dispersion]]
-target = "initial.position"
-distribution = "normal"
-covariance = [[0.01, 0.002, 0.0], [0.002, 0.01, 0.0], [0.0, 0.0, 0.0025]]
-)";
-const std::string kVelocity = R"(
-[[dispersion]]
-target = "initial.velocity"
-distribution = "normal"
-sigma = [1e-5, 2e-5, 5e-6]
-)";
-const std::string kChargeToMass = R"(
-[[dispersion]]
-target = "spacecraft.charge_to_mass"
-distribution = "uniform"
-low = -1.2e-5
-high = -0.8e-5
-)";
-const std::string kMass = R"(
-[[dispersion]]
-target = "spacecraft.mass"
-distribution = "lognormal"
-sigma = 0.02
-)";
-const std::string kFieldScale = R"(
-[[dispersion]]
-target = "field.scale"
-distribution = "truncated_normal"
-sigma = 0.2
-low = 0.5
-high = 1.5
-latin_hypercube = true
-)";
-const std::string kCSpec = R"(
-[[dispersion]]
-target = "spacecraft.c_spec"
-distribution = "list"
-values = [0.3, 0.43, 0.5]
-)";
-const std::string kTrueAnomaly = R"(
-[[dispersion]]
-target = "orbit.true_anomaly0_deg"
-distribution = "uniform"
-low = 0
-high = 360
-latin_hypercube = true
-)";
+const DispersionTable kPosition{
+    "initial.position",
+    "normal",
+    {{"covariance", {{0.01, 0.002, 0.0}, {0.002, 0.01, 0.0}, {0.0, 0.0, 0.0025}}}}};
+const DispersionTable kVelocity{"initial.velocity", "normal", {{"sigma", {1e-5, 2e-5, 5e-6}}}};
+const DispersionTable kChargeToMass{
+    "spacecraft.charge_to_mass", "uniform", {{"low", -1.2e-5}, {"high", -0.8e-5}}};
+const DispersionTable kMass{"spacecraft.mass", "lognormal", {{"sigma", 0.02}}};
+const DispersionTable kFieldScale{
+    "field.scale",
+    "truncated_normal",
+    {{"sigma", 0.2}, {"low", 0.5}, {"high", 1.5}, {"latin_hypercube", true}}};
+const DispersionTable kCSpec{"spacecraft.c_spec", "list", {{"values", {0.3, 0.43, 0.5}}}};
+const DispersionTable kTrueAnomaly{
+    "orbit.true_anomaly0_deg", "uniform", {{"low", 0}, {"high", 360}, {"latin_hypercube", true}}};
 
-const std::string kAllKinds =
-    kPosition + kVelocity + kChargeToMass + kMass + kFieldScale + kCSpec + kTrueAnomaly;
+const Tables kAllKinds{kPosition,   kVelocity, kChargeToMass, kMass,
+                       kFieldScale, kCSpec,    kTrueAnomaly};
 
-DispersionPlan plan_for(const std::string& dispersions, unsigned long long seed = 31,
+DispersionPlan plan_for(const Tables& dispersions, unsigned long long seed = 31,
                         long long samples = 5000) {
-  const CampaignSettings settings = parse_campaign_toml(kBase + dispersions, "repro.toml");
+  const std::string text = testing::CampaignToml::minimal()
+                               .set("campaign", {{"samples", 5000}, {"seed", 31}})
+                               .set("spacecraft", "charge_to_mass", -1e-5)
+                               .set("propagation", "duration", 3600)
+                               .blank_line_between_tables()
+                               .add_dispersions(dispersions)
+                               .str();
+  const CampaignSettings settings = parse_campaign_toml(text, "repro.toml");
   return make_dispersion_plan(settings, samples, seed);
 }
 
@@ -185,9 +143,9 @@ TEST_CASE("adding or reordering other tables leaves a target's draws unchanged",
     }
     return values;
   };
-  const std::vector<double> alone = mass_draws(plan_for(kMass));
-  CHECK(mass_draws(plan_for(kMass + kVelocity)) == alone);
-  CHECK(mass_draws(plan_for(kVelocity + kChargeToMass + kMass)) == alone);
+  const std::vector<double> alone = mass_draws(plan_for({kMass}));
+  CHECK(mass_draws(plan_for({kMass, kVelocity})) == alone);
+  CHECK(mass_draws(plan_for({kVelocity, kChargeToMass, kMass})) == alone);
   CHECK(mass_draws(plan_for(kAllKinds)) == alone);
 }
 

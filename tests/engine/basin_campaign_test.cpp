@@ -8,6 +8,7 @@
 #include "host/campaign/campaign_loader.h"
 #include "host/common/errors.h"
 #include "host/engine/campaign_runner.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
@@ -17,42 +18,23 @@ namespace {
 // 1 m along +x in T = 1000 s on a straight line. The hold sphere (R = 2 m) is convex, so a pixel
 // p is held for the duration exactly when both |p - c| < R and |p + s x - c| < R. RK4 is exact
 // for this quadratic motion.
-constexpr const char* kUniformDrift = R"(
-[campaign]
-name = "basin-drift"
-kind = "basin"
-seed = 3
-[body]
-mu = 1e-15
-radius = 1.0
-[orbit]
-period_days = 1e12
-[spacecraft]
-mass = 1.0
-radius = 0.1
-charge_to_mass = 2e-6
-srp = "none"
-[field]
-source = "uniform"
-uniform = [1.0, 0.0, 0.0]
-[initial]
-position = [100.0, 0.0, 0.0]
-[propagation]
-integrator = "rk4"
-step = 100.0
-duration = 1000.0
-escape_distance = 1e6
-[hold]
-center = [100.0, 0.0, 0.0]
-radius = 2.0
-[basin]
-plane = "xy"
-half_width = [3.0, 3.0]
-resolution = [64, 48]
-)";
+testing::CampaignToml uniform_drift() {
+  return testing::CampaignToml::minimal()
+      .set("campaign", {{"name", "basin-drift"}, {"kind", "basin"}, {"seed", 3}})
+      .set("body", {{"mu", 1e-15}, {"radius", 1.0}})
+      .set("orbit", "period_days", 1e12)
+      .replace_section("spacecraft",
+                       {{"mass", 1.0}, {"radius", 0.1}, {"charge_to_mass", 2e-6}, {"srp", "none"}})
+      .set("field", {{"source", "uniform"}, {"uniform", {1.0, 0.0, 0.0}}})
+      .set("initial", "position", {100.0, 0.0, 0.0})
+      .set("propagation",
+           {{"integrator", "rk4"}, {"step", 100.0}, {"duration", 1000.0}, {"escape_distance", 1e6}})
+      .set("hold", {{"center", {100.0, 0.0, 0.0}}, {"radius", 2.0}})
+      .set("basin", {{"plane", "xy"}, {"half_width", {3.0, 3.0}}, {"resolution", {64, 48}}});
+}
 
 TEST_CASE("Basin pixels are the grid's cell centres, row-major along the first axis", "[basin]") {
-  const CampaignSettings s = parse_campaign_toml(kUniformDrift, "basin.toml");
+  const CampaignSettings s = parse_campaign_toml(uniform_drift().str(), "basin.toml");
   REQUIRE(s.basin);
   CHECK(s.campaign.samples == 64 * 48);
   const BasinGrid g = make_basin_grid(*s.basin);
@@ -70,7 +52,7 @@ TEST_CASE("Basin pixels are the grid's cell centres, row-major along the first a
 }
 
 TEST_CASE("A uniform-drift basin matches the two-endpoint closed form", "[basin]") {
-  const CampaignSettings s = parse_campaign_toml(kUniformDrift, "basin.toml");
+  const CampaignSettings s = parse_campaign_toml(uniform_drift().str(), "basin.toml");
   RunRequest request;
   request.backend = BackendChoice::kCpu;
   request.samples = s.campaign.samples;
@@ -131,16 +113,9 @@ TEST_CASE("Basin pixel classes: captured near another equilibrium, inside the bo
   CHECK(classify_basin_pixel(r, {30.0, 0.0, 0.0}, 14.0, others, 2.0, &by) == BasinClass::kFailed);
 }
 
-std::string with_basin_change(const std::string& from, const std::string& to) {
-  std::string text = kUniformDrift;
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
-}
-
-void check_refused(const std::string& text, const std::string& fragment) {
+void check_refused(const testing::CampaignToml& campaign, const std::string& fragment) {
   try {
-    parse_campaign_toml(text, "basin.toml");
+    parse_campaign_toml(campaign.str(), "basin.toml");
     FAIL("accepted: " << fragment);
   } catch (const InputError& e) {
     INFO(e.what());
@@ -149,23 +124,14 @@ void check_refused(const std::string& text, const std::string& fragment) {
 }
 
 TEST_CASE("Basin settings are validated with the key named", "[basin][campaign]") {
-  check_refused(with_basin_change("resolution = [64, 48]", "resolution = [1, 48]"),
-                "basin.resolution");
-  check_refused(with_basin_change("resolution = [64, 48]", "resolution = [64.5, 48]"),
-                "basin.resolution");
-  check_refused(with_basin_change("half_width = [3.0, 3.0]", "half_width = [3.0, -1.0]"),
-                "basin.half_width");
-  check_refused(with_basin_change("plane = \"xy\"", "plane = \"xw\""), "basin.plane");
-  check_refused(with_basin_change("kind = \"basin\"", "kind = \"basin\"\nsamples = 10"),
-                "campaign.samples");
-  check_refused(with_basin_change("kind = \"basin\"", "kind = \"dispersion\""), "basin");
-  check_refused(with_basin_change("[basin]\nplane = \"xy\"\nhalf_width = [3.0, 3.0]\nresolution "
-                                  "= [64, 48]\n",
-                                  ""),
-                "[basin]");
-  check_refused(with_basin_change("[basin]",
-                                  "[[dispersion]]\ntarget = \"spacecraft.mass\"\n"
-                                  "distribution = \"normal\"\nsigma = 0.1\n[basin]"),
+  check_refused(uniform_drift().set("basin", "resolution", {1, 48}), "basin.resolution");
+  check_refused(uniform_drift().set("basin", "resolution", {64.5, 48}), "basin.resolution");
+  check_refused(uniform_drift().set("basin", "half_width", {3.0, -1.0}), "basin.half_width");
+  check_refused(uniform_drift().set("basin", "plane", "xw"), "basin.plane");
+  check_refused(uniform_drift().set("campaign", "samples", 10), "campaign.samples");
+  check_refused(uniform_drift().set("campaign", "kind", "dispersion"), "basin");
+  check_refused(uniform_drift().remove_section("basin"), "[basin]");
+  check_refused(uniform_drift().add_dispersion("spacecraft.mass", "normal", {{"sigma", 0.1}}),
                 "deterministic");
 }
 

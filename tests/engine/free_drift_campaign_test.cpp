@@ -11,6 +11,7 @@
 #include "host/engine/campaign_runner.h"
 #include "host/engine/cpu_backend.h"
 #include "host/engine/engine_factory.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
@@ -20,36 +21,21 @@ namespace {
 // isotropic normal velocity of sigma per axis, so it stays inside the sphere of radius R for the
 // duration T exactly when |v| T < R. |v|/sigma has the chi distribution with 3 degrees of
 // freedom: P = erf(a / sqrt 2) - sqrt(2 / pi) a exp(-a^2 / 2), a = R / (sigma T).
-constexpr const char* kFreeDrift = R"(
-[campaign]
-name = "free-drift"
-samples = 20000
-seed = 7
-backend = "cpu"
-[body]
-mu = 1e-20
-radius = 1.0
-[orbit]
-period_days = 1e12
-[spacecraft]
-mass = 1.0
-radius = 0.1
-srp = "none"
-[initial]
-position = [1000.0, 0.0, 0.0]
-[propagation]
-integrator = "rk4"
-step = 100.0
-duration = 1000.0
-escape_distance = 1e6
-[hold]
-center = [1000.0, 0.0, 0.0]
-radius = 1.0
-[[dispersion]]
-target = "initial.velocity"
-distribution = "normal"
-sigma = 1e-3
-)";
+const std::string kFreeDrift =
+    testing::CampaignToml::minimal()
+        .set("campaign",
+             {{"name", "free-drift"}, {"samples", 20000}, {"seed", 7}, {"backend", "cpu"}})
+        .set("body", {{"mu", 1e-20}, {"radius", 1.0}})
+        .set("orbit", "period_days", 1e12)
+        .replace_section("spacecraft", {{"mass", 1.0}, {"radius", 0.1}, {"srp", "none"}})
+        .set("initial", "position", {1000.0, 0.0, 0.0})
+        .set("propagation", {{"integrator", "rk4"},
+                             {"step", 100.0},
+                             {"duration", 1000.0},
+                             {"escape_distance", 1e6}})
+        .set("hold", {{"center", {1000.0, 0.0, 0.0}}, {"radius", 1.0}})
+        .add_dispersion("initial.velocity", "normal", {{"sigma", 1e-3}})
+        .str();
 
 TEST_CASE("Free drift: hold probability matches the chi-3 closed form", "[engine]") {
   const CampaignSettings settings = parse_campaign_toml(kFreeDrift, "free-drift.toml");

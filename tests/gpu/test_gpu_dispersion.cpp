@@ -10,77 +10,36 @@
 #include "host/campaign/dispersion_plan_factory.h"
 #include "kernels/dispersion/draw_sample.h"
 #include "kernels/gpu/gpu_dispersion.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
 
-const std::string kCampaign = R"(
-[campaign]
-samples = 100000
-seed = 20240611
-[body]
-mu = 0.0017
-radius = 14
-[spacecraft]
-mass = 1.33
-radius = 0.065
-charge_to_mass = -1e-5
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-[initial]
-position = [177.453, 0, 0]
-[propagation]
-duration = 3600
-
-[[dispersion]]
-target = "initial.position"
-distribution = "normal"
-covariance = [[0.01, 0.002, 0.0], [0.002, 0.01, 0.0], [0.0, 0.0, 0.0025]]
-latin_hypercube = true
-[[dispersion]]
-target = "initial.velocity"
-distribution = "list"
-values = [[0, 0, 0], [1e-4, 0, 0], [0, -1e-4, 2e-5]]
-[[dispersion]]
-target = "spacecraft.charge_to_mass"
-distribution = "uniform"
-low = -1.2e-5
-high = -0.8e-5
-[[dispersion]]
-target = "spacecraft.mass"
-distribution = "lognormal"
-sigma = 0.02
-latin_hypercube = true
-[[dispersion]]
-target = "spacecraft.radius"
-distribution = "normal"
-sigma = 0.001
-[[dispersion]]
-target = "field.scale"
-distribution = "truncated_normal"
-sigma = 0.2
-low = 0.5
-high = 1.5
-[[dispersion]]
-target = "spacecraft.c_spec"
-distribution = "truncated_normal"
-mean = 0.43
-sigma = 0.01
-low = 0.47
-high = 0.6
-[[dispersion]]
-target = "orbit.true_anomaly0_deg"
-distribution = "truncated_normal"
-mean = 0
-sigma = 10
-low = -80
-high = -35
-latin_hypercube = true
-)";
+std::string campaign_toml() {
+  return testing::CampaignToml::minimal()
+      .set("campaign", {{"samples", 100000}, {"seed", 20240611}})
+      .set("spacecraft", "charge_to_mass", -1e-5)
+      .set("propagation", "duration", 3600)
+      .add_dispersion("initial.position", "normal",
+                      {{"covariance", {{0.01, 0.002, 0.0}, {0.002, 0.01, 0.0}, {0.0, 0.0, 0.0025}}},
+                       {"latin_hypercube", true}})
+      .add_dispersion("initial.velocity", "list",
+                      {{"values", {{0, 0, 0}, {1e-4, 0, 0}, {0, -1e-4, 2e-5}}}})
+      .add_dispersion("spacecraft.charge_to_mass", "uniform", {{"low", -1.2e-5}, {"high", -0.8e-5}})
+      .add_dispersion("spacecraft.mass", "lognormal", {{"sigma", 0.02}, {"latin_hypercube", true}})
+      .add_dispersion("spacecraft.radius", "normal", {{"sigma", 0.001}})
+      .add_dispersion("field.scale", "truncated_normal",
+                      {{"sigma", 0.2}, {"low", 0.5}, {"high", 1.5}})
+      .add_dispersion("spacecraft.c_spec", "truncated_normal",
+                      {{"mean", 0.43}, {"sigma", 0.01}, {"low", 0.47}, {"high", 0.6}})
+      .add_dispersion(
+          "orbit.true_anomaly0_deg", "truncated_normal",
+          {{"mean", 0}, {"sigma", 10}, {"low", -80}, {"high", -35}, {"latin_hypercube", true}})
+      .str();
+}
 
 TEST_CASE("GPU dispersion draws equal the CPU draws bit for bit", "[gpu]") {
-  const CampaignSettings settings = parse_campaign_toml(kCampaign, "gpu_dispersion.toml");
+  const CampaignSettings settings = parse_campaign_toml(campaign_toml(), "gpu_dispersion.toml");
   const long long n = settings.campaign.samples;
   const DispersionPlan plan = make_dispersion_plan(settings, n, settings.campaign.seed);
   REQUIRE(plan.entry_count == 8);

@@ -12,30 +12,18 @@
 
 #include "analysis/zero_velocity_map.h"
 #include "host/campaign/campaign_loader.h"
+#include "tests/support/campaign_fixture.h"
 
 namespace eglider {
 namespace {
 
-AnalysisModel model_with_field(const std::string& field) {
-  const std::string toml = R"(
-[body]
-mu = 0.0017
-radius = 14.0
-[orbit]
-period_days = 365.25
-[spacecraft]
-mass = 1.33
-radius = 0.065
-c_abs = 0.14
-c_spec = 0.43
-c_diff = 0.43
-[field]
-)" + field + R"(
-[initial]
-position = [-42.0, 0.0, 0.0]
-[propagation]
-duration = 1.0
-)";
+AnalysisModel model_with_field(const testing::TomlKeys& field) {
+  const std::string toml = testing::CampaignToml::minimal()
+                               .set("orbit", "period_days", 365.25)
+                               .set("field", field)
+                               .set("initial", "position", {-42.0, 0.0, 0.0})
+                               .set("propagation", "duration", 1.0)
+                               .str();
   return make_analysis_model(parse_campaign_toml(toml, "<gpu test>"));
 }
 
@@ -88,8 +76,7 @@ void check_gpu_equals_cpu(const AnalysisModel& model, double qm, MapPlane plane,
 }
 
 TEST_CASE("GPU zero-velocity map equals the CPU map on the pic-like study grid", "[gpu][zvc]") {
-  const AnalysisModel model = model_with_field(R"(source = "synthetic"
-model = "pic-like")");
+  const AnalysisModel model = model_with_field({{"source", "synthetic"}, {"model", "pic-like"}});
   // The study grid's xy extent, and an xz plane off the mirror plane reaching past the grid so
   // that the outside-domain flags and the zero field there are compared too.
   check_gpu_equals_cpu(model, -6.5642e-5, MapPlane::kXY, 0.0,
@@ -99,8 +86,8 @@ model = "pic-like")");
 }
 
 TEST_CASE("GPU zero-velocity map equals the CPU map on a uniform field", "[gpu][zvc]") {
-  const AnalysisModel model = model_with_field(R"(source = "uniform"
-uniform = [0.101768, 0.0, 0.0])");
+  const AnalysisModel model =
+      model_with_field({{"source", "uniform"}, {"uniform", {0.101768, 0.0, 0.0}}});
   check_gpu_equals_cpu(model, -1e-5, MapPlane::kXY, 0.0, {-300.0, 300.0, -300.0, 300.0},
                        "uniform xy");
 }

@@ -21,6 +21,7 @@
 #include "host/cli/zvc_command.h"
 #include "host/io/hdf5.h"
 #include "tests/report/xml_check.h"
+#include "tests/support/campaign_fixture.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {
@@ -32,51 +33,33 @@ constexpr double kQm = -1e-5;                       // C/kg
 constexpr double kEx = 0.101768;                    // V/m
 const double kN = 2.0 * M_PI / (365.25 * 86400.0);  // rad/s, period_days = 365.25
 
-std::string campaign_toml(const std::string& extra) {
-  return R"(
-[campaign]
-name = "analyses-test"
-seed = 1
-backend = "cpu"
-)" + extra +
-         R"(
-[body]
-mu = 0.0017
-radius = 14.0
-[orbit]
-model = "cw"
-period_days = 365.25
-[spacecraft]
-mass = 1.33
-radius = 0.065
-charge_to_mass = -1e-5
-srp = "none"
-[field]
-source = "uniform"
-uniform = [0.101768, 0.0, 0.0]
-[initial]
-position = [-40.0, 0.0, 0.0]
-[propagation]
-integrator = "rk4"
-step = 10.0
-duration = 600.0
-escape_distance = 10000.0
-[hold]
-center = [-40.0, 0.0, 0.0]
-radius = 10.0
-)";
+testing::CampaignToml analyses_campaign() {
+  return testing::CampaignToml::minimal()
+      .set("campaign", {{"name", "analyses-test"}, {"seed", 1}, {"backend", "cpu"}})
+      .set("orbit", {{"model", "cw"}, {"period_days", 365.25}})
+      .replace_section(
+          "spacecraft",
+          {{"mass", 1.33}, {"radius", 0.065}, {"charge_to_mass", -1e-5}, {"srp", "none"}})
+      .set("field", {{"source", "uniform"}, {"uniform", {0.101768, 0.0, 0.0}}})
+      .set("initial", "position", {-40.0, 0.0, 0.0})
+      .set("propagation", {{"integrator", "rk4"},
+                           {"step", 10.0},
+                           {"duration", 600.0},
+                           {"escape_distance", 10000.0}})
+      .set("hold", {{"center", {-40.0, 0.0, 0.0}}, {"radius", 10.0}});
 }
 
 // A 6 x 6 basin 60 m wide centred at x = -30 m: pixel centres every 10 m from (-55, -25) to
 // (-5, 25), so (-5, +-5) lie inside the body.
-constexpr const char* kBasinExtra = R"(kind = "basin"
-[basin]
-plane = "xy"
-center = [-30.0, 0.0, 0.0]
-half_width = [30.0, 30.0]
-resolution = [6, 6]
-capture_radius = 2.0
-)";
+testing::CampaignToml basin_campaign() {
+  return analyses_campaign()
+      .set("campaign", "kind", "basin")
+      .set("basin", {{"plane", "xy"},
+                     {"center", {-30.0, 0.0, 0.0}},
+                     {"half_width", {30.0, 30.0}},
+                     {"resolution", {6, 6}},
+                     {"capture_radius", 2.0}});
+}
 
 // The equilibrium on the sub-solar line, by bisection of mu/x^2 + 3 N^2 x + (Q/M) E_x on the
 // sunward side, where it decreases with |x|.
@@ -98,7 +81,7 @@ struct AnalysisFiles {
   std::string hover = dir.file("hover.h5");
   std::string basin = dir.file("basin.h5");
 
-  AnalysisFiles() { std::ofstream(campaign) << campaign_toml(""); }
+  AnalysisFiles() { analyses_campaign().write_to(campaign); }
 
   void make_zvc() {
     ZvcOptions o;
@@ -128,10 +111,8 @@ struct AnalysisFiles {
     REQUIRE(run_hover_command(o) == 0);
   }
   void make_basin() {
-    const std::string toml = dir.file("basin.toml");
-    std::ofstream(toml) << campaign_toml(kBasinExtra);
     RunOptions o;
-    o.campaign_path = toml;
+    o.campaign_path = basin_campaign().write_to(dir.file("basin.toml"));
     o.backend = "cpu";
     o.out = basin;
     o.quiet = true;

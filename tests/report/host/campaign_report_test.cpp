@@ -21,6 +21,7 @@
 #include "host/engine/results_file.h"
 #include "host/io/hdf5.h"
 #include "tests/report/xml_check.h"
+#include "tests/support/campaign_fixture.h"
 #include "tests/support/temp_dir.h"
 
 namespace eglider {
@@ -30,49 +31,24 @@ namespace {
 // the samples stay (a chi-3 law, tests/engine/free_drift_campaign_test.cpp), the others leave at
 // R / |v|, so the survival curve falls through 0.5 and has a median. Two dispersed targets give
 // the drivers section four components to rank.
-std::string free_drift_toml(const std::string& field) {
-  return R"(
-[campaign]
-name = "report-test <&>"
-description = "Free drift for the report test: <b>not bold</b> & \"quoted\""
-seed = 11
-backend = "cpu"
-[body]
-mu = 1e-20
-radius = 1.0
-[orbit]
-period_days = 1e12
-[spacecraft]
-mass = 1.0
-radius = 0.1
-srp = "none"
-charge_to_mass = 1e-6
-[initial]
-position = [1000.0, 0.0, 0.0]
-[propagation]
-integrator = "rk4"
-step = 50.0
-duration = 1000.0
-escape_distance = 1e6
-[hold]
-center = [1000.0, 0.0, 0.0]
-radius = 1.0
-)" + field +
-         R"(
-[[dispersion]]
-target = "initial.velocity"
-distribution = "normal"
-sigma = 1e-3
-[[dispersion]]
-target = "spacecraft.charge_to_mass"
-distribution = "uniform"
-low = 0.5e-6
-high = 1.5e-6
-)";
+testing::CampaignToml free_drift() {
+  return testing::CampaignToml::minimal()
+      .set("campaign",
+           {{"name", "report-test <&>"},
+            {"description", "Free drift for the report test: <b>not bold</b> & \"quoted\""},
+            {"seed", 11},
+            {"backend", "cpu"}})
+      .set("body", {{"mu", 1e-20}, {"radius", 1.0}})
+      .set("orbit", "period_days", 1e12)
+      .replace_section("spacecraft",
+                       {{"mass", 1.0}, {"radius", 0.1}, {"srp", "none"}, {"charge_to_mass", 1e-6}})
+      .set("initial", "position", {1000.0, 0.0, 0.0})
+      .set("propagation",
+           {{"integrator", "rk4"}, {"step", 50.0}, {"duration", 1000.0}, {"escape_distance", 1e6}})
+      .set("hold", {{"center", {1000.0, 0.0, 0.0}}, {"radius", 1.0}})
+      .add_dispersion("initial.velocity", "normal", {{"sigma", 1e-3}})
+      .add_dispersion("spacecraft.charge_to_mass", "uniform", {{"low", 0.5e-6}, {"high", 1.5e-6}});
 }
-
-constexpr const char* kNoField = "";
-constexpr const char* kUniformField = "[field]\nsource = \"uniform\"\nuniform = [0.0, 0.0, 0.0]\n";
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);
@@ -140,7 +116,7 @@ void check_page_is_clean(const std::string& html) {
 TEST_CASE("The report of a small campaign has every section and matches the results", "[report]") {
   testing::TempDir dir("eglider-report");
   const std::string results = dir.file("drift.h5");
-  const CampaignRun run = run_to_file(free_drift_toml(kNoField), 500, results);
+  const CampaignRun run = run_to_file(free_drift().str(), 500, results);
   add_comparison(results, run);
 
   const WrittenReport report = write_report(results, {});
@@ -195,7 +171,9 @@ TEST_CASE("The report of a small campaign has every section and matches the resu
 TEST_CASE("The SYNTHETIC banner appears when the field is synthetic", "[report]") {
   testing::TempDir dir("eglider-report");
   const std::string results = dir.file("uniform.h5");
-  run_to_file(free_drift_toml(kUniformField), 200, results);
+  run_to_file(
+      free_drift().set("field", {{"source", "uniform"}, {"uniform", {0.0, 0.0, 0.0}}}).str(), 200,
+      results);
   const WrittenReport report = write_report(results, {}, dir.file("page.html"));
   CHECK(report.json_path == dir.file("page.json"));
   const std::string html = read_text(report.html_path);
@@ -235,7 +213,7 @@ TEST_CASE("eglider report refuses files that are not results and writes nothing"
 TEST_CASE("eglider run writes the report beside the results unless --no-report", "[report]") {
   testing::TempDir dir("eglider-report");
   const std::string campaign = dir.file("drift.toml");
-  std::ofstream(campaign) << free_drift_toml(kNoField);
+  free_drift().write_to(campaign);
   const auto run_exit = [&](const std::string& out, bool report) {
     std::vector<std::string> words{"eglider", "run",     campaign, "--samples",
                                    "50",      "--quiet", "--out",  out};

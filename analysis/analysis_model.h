@@ -11,6 +11,13 @@
 
 namespace eglider {
 
+// How every output where U appears (hover, zero-velocity and equilibria files, their JSON and
+// tables) states the potential and the Jacobi convention: one wording, so the outputs cannot
+// disagree on the sign or the factor 2 (docs/physics.md).
+inline constexpr const char* kPotentialConvention =
+    "U(r) = -mu/r - N^2/2 (3x^2 - z^2) + (Q/M) phi_e(r) - a_p . r (study eq. 37), RIC frame; "
+    "Jacobi integral C = |v|^2 + 2U, motion confined to 2U(r) <= C";
+
 struct AnalysisModel {
   DynamicsModel dynamics;  // charge_to_mass_C_kg is the campaign's; analyses override it
   CampaignField field;

@@ -278,4 +278,15 @@ std::vector<Equilibrium> find_equilibria(const AnalysisModel& model, double char
       model.field.sampler);
 }
 
+std::vector<Equilibrium> find_equilibria(const AnalysisModel& model,
+                                         const std::vector<double>& charge_to_mass_C_kg,
+                                         const EquilibriumSearchSettings& settings) {
+  std::vector<Equilibrium> found;
+  for (double ratio : charge_to_mass_C_kg) {
+    const std::vector<Equilibrium> some = find_equilibria(model, ratio, settings);
+    found.insert(found.end(), some.begin(), some.end());
+  }
+  return found;
+}
+
 }  // namespace eglider

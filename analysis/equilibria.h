@@ -39,5 +39,9 @@ struct Equilibrium {
 // Sorted by x, then y, then z. Deterministic for any thread count.
 std::vector<Equilibrium> find_equilibria(const AnalysisModel& model, double charge_to_mass_C_kg,
                                          const EquilibriumSearchSettings& settings);
+// The equilibria of each ratio in turn, in the order given (then sorted as above within each).
+std::vector<Equilibrium> find_equilibria(const AnalysisModel& model,
+                                         const std::vector<double>& charge_to_mass_C_kg,
+                                         const EquilibriumSearchSettings& settings);
 
 }  // namespace eglider

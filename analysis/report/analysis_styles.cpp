@@ -25,9 +25,16 @@ const ClassStyle kStyles[kEquilibriumClassCount] = {
 
 }  // namespace
 
-int class_code(double value) {
-  const bool known = value >= 0.0 && value < kEquilibriumClassCount && value == std::floor(value);
-  return known ? static_cast<int>(value) : -1;
+plot::GridSamples grid_samples(const SampledImage& image) {
+  plot::GridSamples grid;
+  grid.x_first = image.x_first;
+  grid.x_last = image.x_last;
+  grid.y_first = image.y_first;
+  grid.y_last = image.y_last;
+  grid.columns = image.columns;
+  grid.rows = image.rows;
+  grid.values = image.values;
+  return grid;
 }
 
 std::string class_display_name(int equilibrium_class) {

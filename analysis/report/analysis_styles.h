@@ -1,17 +1,18 @@
 #pragma once
 // How the analysis figures draw an equilibrium's stability class, the same in every map and
-// table: a distinct marker shape and colour per class, so the classes read in greyscale too.
+// table: a distinct marker shape and colour per class, so the classes read in greyscale too;
+// and the helpers every analysis figure shares.
 #include <string>
 #include <vector>
 
 #include "analysis/report/plot/figure.h"
+#include "analysis/report/plot/grid_samples.h"
+#include "host/outputs/output_reader.h"
 
 namespace eglider {
 
-constexpr int kEquilibriumClassCount = 3;  // 0 stable, 1 gyroscopically_stable, 2 unstable
-
-// A class code read from a file as a number: 0..2, or -1 for anything else (NaN included).
-int class_code(double value);
+// The grid the plots draw, from a map as the readers give it (host/outputs/output_reader.h).
+plot::GridSamples grid_samples(const SampledImage& image);
 
 // "stable", "gyroscopically stable", "unstable"; "unknown" outside 0..2.
 std::string class_display_name(int equilibrium_class);

@@ -10,127 +10,13 @@
 #include "analysis/report/plot/ticks.h"
 #include "analysis/report/report_html.h"
 #include "host/base/errors.h"
-#include "host/outputs/output_reader.h"
+#include "host/outputs/zvc_file_reader.h"
 
 namespace eglider {
 namespace {
 
 constexpr hsize_t kMostDisplayNodes = 1024;  // per axis: beyond, every k-th node is shown
-constexpr int kMostEquilibria = 100000;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct MapEquilibrium {
-  double position_m[3];
-  int equilibrium_class;
-  std::string mode_type;
-  double jacobi_C_m2_s2;
-  double potential_m2_s2;
-  double altitude_m;
-};
-
-struct ZvcFile {
-  AnalysisFileInfo info;
-  std::string plane, normal_axis, axis_names[2], convention;
-  double offset_m, charge_to_mass_C_kg, u_min, u_max;
-  hsize_t columns, rows, stride;
-  plot::GridSamples grid;  // U at the nodes shown; NaN inside the body or outside the field
-  long long inside_body = 0, outside_field = 0;  // among the nodes shown
-  // Farthest node inside the body and nearest node outside it, from the centre (m).
-  double farthest_inside_m = kNaN, nearest_outside_m = kNaN;
-  std::vector<MapEquilibrium> equilibria;
-};
-
-int ric_index(const std::string& axis) {
-  return axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
-}
-
-ZvcFile read_zvc(const std::string& path) {
-  OpenAnalysisFile open = open_analysis_file(path);
-  ZvcFile z;
-  z.info = open.info;
-  h5::Handle group = h5::open_group(open.file, "zvc");
-  z.plane = h5::read_string_attribute(group, "plane");
-  z.normal_axis = h5::read_string_attribute(group, "normal_axis");
-  z.convention = h5::read_string_attribute(group, "convention");
-  z.offset_m = h5::read_double_attribute(group, "offset_m");
-  z.charge_to_mass_C_kg = h5::read_double_attribute(group, "charge_to_mass_C_kg");
-  z.u_min = h5::read_double_attribute(group, "U_min_m2_s2");
-  z.u_max = h5::read_double_attribute(group, "U_max_m2_s2");
-
-  const std::vector<hsize_t> u_shape = shape_of(group, "U_m2_s2");
-  if (u_shape.size() != 2 || u_shape[0] < 2 || u_shape[1] < 2) {
-    throw InputError("dataset 'zvc/U_m2_s2' is not an image of at least 2 x 2 pixels");
-  }
-  z.rows = u_shape[0];
-  z.columns = u_shape[1];
-  const std::vector<double> axis0 = read_doubles(group, "axis0_m", {z.columns});
-  const std::vector<double> axis1 = read_doubles(group, "axis1_m", {z.rows});
-  for (int a = 0; a < 2; ++a) {
-    h5::Handle axis = h5::open_dataset(group, a == 0 ? "axis0_m" : "axis1_m");
-    z.axis_names[a] = h5::read_string_attribute(axis, "ric_axis");
-    if (ric_index(z.axis_names[a]) < 0) {
-      throw InputError("zvc axis" + std::to_string(a) + "_m: ric_axis '" + z.axis_names[a] +
-                       "' is not x, y or z");
-    }
-  }
-  z.stride = image_stride(z.rows, z.columns, kMostDisplayNodes);
-  const std::vector<double> u = read_image_strided(group, "U_m2_s2", z.rows, z.columns, z.stride);
-  const std::vector<double> mask = read_image_strided(group, "mask", z.rows, z.columns, z.stride);
-  const hsize_t shown_columns = (z.columns + z.stride - 1) / z.stride;
-  const hsize_t shown_rows = (z.rows + z.stride - 1) / z.stride;
-  z.grid.columns = static_cast<int>(shown_columns);
-  z.grid.rows = static_cast<int>(shown_rows);
-  z.grid.x_first = axis0.front();
-  z.grid.x_last = axis0[(shown_columns - 1) * z.stride];
-  z.grid.y_first = axis1.front();
-  z.grid.y_last = axis1[(shown_rows - 1) * z.stride];
-  if (!(std::isfinite(z.grid.x_first) && std::isfinite(z.grid.x_last) &&
-        z.grid.x_first < z.grid.x_last && std::isfinite(z.grid.y_first) &&
-        std::isfinite(z.grid.y_last) && z.grid.y_first < z.grid.y_last)) {
-    throw InputError("zvc axes are not finite and increasing");
-  }
-  z.grid.values.resize(u.size());
-  for (std::size_t i = 0; i < u.size(); ++i) {
-    const double along0 = axis0[(i % shown_columns) * z.stride];
-    const double along1 = axis1[(i / shown_columns) * z.stride];
-    const double r = std::sqrt(along0 * along0 + along1 * along1 + z.offset_m * z.offset_m);
-    if (mask[i] == 1.0) {
-      z.farthest_inside_m = std::isnan(z.farthest_inside_m) ? r : std::max(z.farthest_inside_m, r);
-    } else {
-      z.nearest_outside_m = std::isnan(z.nearest_outside_m) ? r : std::min(z.nearest_outside_m, r);
-    }
-    z.inside_body += mask[i] == 1.0;
-    z.outside_field += mask[i] == 2.0;
-    // Outside the field U is evaluated with a zero field: not the plasma's, so not shown.
-    z.grid.values[i] = mask[i] == 0.0 ? u[i] : kNaN;
-  }
-
-  h5::Handle eq = h5::open_group(group, "equilibria");
-  const std::vector<hsize_t> eq_shape = shape_of(eq, "position_m");
-  if (eq_shape.size() != 2 || eq_shape[1] != 3 || eq_shape[0] > kMostEquilibria) {
-    throw InputError("dataset 'zvc/equilibria/position_m' is not a list of positions");
-  }
-  const hsize_t n = eq_shape[0];
-  const std::vector<double> positions = read_doubles(eq, "position_m", {n, 3});
-  const std::vector<double> classes = read_doubles(eq, "class", {n});
-  const std::vector<double> jacobi = read_doubles(eq, "jacobi_C_m2_s2", {n});
-  const std::vector<double> potential = read_doubles(eq, "U_m2_s2", {n});
-  const std::vector<double> altitude = read_doubles(eq, "altitude_m", {n});
-  const nlohmann::json modes = read_json_attribute(eq, "mode_types");
-  if (!modes.is_array() || modes.size() != n) {
-    throw InputError("attribute 'mode_types' of 'zvc/equilibria' is not one entry per equilibrium");
-  }
-  for (hsize_t k = 0; k < n; ++k) {
-    MapEquilibrium e{{positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]},
-                     class_code(classes[k]),
-                     modes[k].is_string() ? modes[k].get<std::string>() : "",
-                     jacobi[k],
-                     potential[k],
-                     altitude[k]};
-    z.equilibria.push_back(e);
-  }
-  return z;
-}
 
 // Filled-contour levels: equal nice steps from the 1st to the 60th percentile of U over the
 // map (or the lowest zero-velocity level, if lower). U rises steeply toward the body (the
@@ -217,12 +103,13 @@ struct ZvcOutput {
 ZvcOutput zvc_file_output(const std::string& path) {
   ZvcFile z;
   try {
-    z = read_zvc(path);
+    z = read_zvc(path, kMostDisplayNodes);
   } catch (const InputError& e) {
     throw InputError("'" + path + "': " + e.what());
   }
-  const int a0 = ric_index(z.axis_names[0]);
-  const int a1 = ric_index(z.axis_names[1]);
+  const int a0 = z.axes[0];
+  const int a1 = z.axes[1];
+  const plot::GridSamples grid = grid_samples(z.potential);
   const double normal_offset = z.offset_m;
 
   std::vector<double> levels;  // U = C/2 of each equilibrium: its zero-velocity curve
@@ -237,7 +124,7 @@ ZvcOutput zvc_file_output(const std::string& path) {
                              return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
                            }),
                levels.end());
-  const Bands bands = band_levels(z.grid, levels);
+  const Bands bands = band_levels(grid, levels);
 
   plot::Figure figure;
   figure.title = "Zero-velocity map, " + z.axis_names[0] + "-" + z.axis_names[1] + " plane";
@@ -248,14 +135,14 @@ ZvcOutput zvc_file_output(const std::string& path) {
   figure.legend = plot::LegendPosition::kOutsideRight;
 
   plot::HeatMapMark map;
-  map.grid = z.grid;
+  map.grid = grid;
   map.band_levels = bands.levels;
   map.nan_color = plot::Color{217, 217, 217};
   map.colorbar_label = "U [m²/s²]";
   figure.marks.push_back(map);
   if (!levels.empty()) {
     plot::ContourMark curves;
-    curves.grid = z.grid;
+    curves.grid = grid;
     curves.levels = levels;
     curves.color = plot::kBlack;
     curves.width_px = 1.2;
@@ -282,7 +169,7 @@ ZvcOutput zvc_file_output(const std::string& path) {
   for (plot::MarkerMark& m : equilibrium_markers(ex, ey, ec)) {
     figure.marks.push_back(std::move(m));
   }
-  fit_height_to_aspect(&figure, z.grid.x_last - z.grid.x_first, z.grid.y_last - z.grid.y_first);
+  fit_height_to_aspect(&figure, grid.x_last - grid.x_first, grid.y_last - grid.y_first);
 
   std::string caption = "Effective potential U (study eq. 37) in m²/s² on the " + z.plane +
                         " plane at " + z.normal_axis + " = " + plot::format_number(normal_offset) +
@@ -337,7 +224,7 @@ ZvcOutput zvc_file_output(const std::string& path) {
                  {"plane", z.plane},
                  {"normal_axis", z.normal_axis},
                  {"offset_m", z.offset_m},
-                 {"extent_m", {z.grid.x_first, z.grid.x_last, z.grid.y_first, z.grid.y_last}},
+                 {"extent_m", {grid.x_first, grid.x_last, grid.y_first, grid.y_last}},
                  {"resolution", {z.columns, z.rows}},
                  {"display_stride", z.stride},
                  {"charge_to_mass_C_kg", z.charge_to_mass_C_kg},

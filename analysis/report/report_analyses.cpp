@@ -8,8 +8,12 @@
 #include "analysis/report/analysis_sweeps.h"
 #include "analysis/report/analysis_zvc.h"
 #include "host/base/errors.h"
+#include "host/outputs/equilibria_file.h"
+#include "host/outputs/hover_file.h"
 #include "host/outputs/hover_file_reader.h"
 #include "host/outputs/output_reader.h"
+#include "host/outputs/results_file.h"
+#include "host/outputs/zvc_file.h"
 
 namespace eglider {
 namespace {
@@ -28,16 +32,16 @@ void sort_file(const std::string& path, SortedFiles* files) {
     throw InputError(std::string("analysis file: ") + e.what());
   }
   const std::string& format = open.info.format;
-  if (format == "eglider-zvc") {
+  if (format == kZvcFormat) {
     files->zvc.push_back(path);
-  } else if (format == "eglider-equilibria") {
+  } else if (format == kEquilibriaFormat) {
     files->equilibria.push_back(path);
-  } else if (format == "eglider-hover") {
+  } else if (format == kHoverFormat) {
     files->hover.push_back(path);
     if (has_hover_sweeps(open.file)) {
       files->sweeps.push_back(path);
     }
-  } else if (format == "eglider-results") {
+  } else if (format == kResultsFormat) {
     if (!h5::is_group(open.file, "basin")) {
       throw InputError("analysis file '" + path +
                        "' is campaign results without a /basin group: give it as the "
@@ -45,9 +49,9 @@ void sort_file(const std::string& path, SortedFiles* files) {
     }
     files->basin.push_back(path);
   } else {
-    throw InputError("analysis file '" + path + "' has format '" + format +
-                     "': expected eglider-zvc, eglider-hover, eglider-equilibria, or the "
-                     "results of a basin campaign");
+    throw InputError("analysis file '" + path + "' has format '" + format + "': expected " +
+                     kZvcFormat + ", " + kHoverFormat + ", " + kEquilibriaFormat +
+                     ", or the results of a basin campaign");
   }
 }
 

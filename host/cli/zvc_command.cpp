@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "analysis/analysis_model.h"
 #include "analysis/zero_velocity_map.h"
 #include "host/base/errors.h"
 #include "host/cli/cli.h"
@@ -146,7 +147,7 @@ nlohmann::ordered_json summary_json(const CampaignSettings& settings, const Zero
   json["equilibria_runtime_s"] = map.equilibria_runtime_s;
   json["equilibria"] = equilibria;
   json["field"] = field;
-  json["convention"] = kJacobiConvention;
+  json["convention"] = kPotentialConvention;
   json["units"] = {{"U", "m2 s-2"},
                    {"jacobi_C", "m2 s-2"},
                    {"position", "m (RIC)"},
@@ -173,7 +174,7 @@ void print_summary(const CampaignSettings& settings, const FieldData* field,
       << (std::isnan(map.min_potential_m2_s2)
               ? std::string("U           none: every pixel lies inside the body\n")
               : fmt::format("U           [{:.9g}, {:.9g}] m^2/s^2 ({})\n", map.min_potential_m2_s2,
-                            map.max_potential_m2_s2, kJacobiConvention))
+                            map.max_potential_m2_s2, kPotentialConvention))
       << fmt::format("masked      {} pixels inside the body, {} outside the field domain\n",
                      count_flag(map, kMapPixelInsideBody), count_flag(map, kMapPixelOutsideField))
       << fmt::format("backend     {} on {}: {:.3f} s\n", map.backend, map.device, map.runtime_s)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "analysis/analysis_model.h"
 #include "build_info.h"
 #include "host/base/atomic_file.h"
 #include "host/base/hdf5.h"
@@ -15,12 +16,6 @@
 namespace eglider {
 namespace {
 
-constexpr const char* kHoverFormat = "eglider-hover";
-constexpr int kHoverFormatVersion = 1;
-
-constexpr const char* kPotentialConvention =
-    "U(r) = -mu/r - N^2/2 (3x^2 - z^2) + (Q/M) phi_e(r) - a_p . r (study eq. 37); Jacobi "
-    "integral C = |v|^2 + 2U, motion confined to 2U(r) <= C";
 constexpr const char* kHoverCondition =
     "on y = z = 0: Q/M = -(3 N^2 x + a_g,x + a_p,x) / E_x (study eq. 43/47); stable_1d: d2U/dx2 "
     "> 0 at that Q/M (eq. 45-46); class: the 3-D classification of grad grad U with Coriolis "

@@ -12,6 +12,9 @@
 
 namespace eglider {
 
+inline constexpr const char* kHoverFormat = "eglider-hover";
+inline constexpr int kHoverFormatVersion = 1;
+
 struct HoverSweepResult {
   HoverSweepParameter parameter;
   double campaign_value;  // the campaign's own radius (m) or distance (AU)

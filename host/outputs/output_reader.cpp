@@ -1,6 +1,7 @@
 #include "host/outputs/output_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -49,6 +50,15 @@ OpenAnalysisFile open_analysis_file(const std::string& path) {
   info.field_synthetic = h5::has_attribute(open.file, "field_synthetic") &&
                          h5::read_double_attribute(open.file, "field_synthetic") != 0.0;
   return open;
+}
+
+int ric_axis_index(const std::string& axis) {
+  return axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+}
+
+int class_code(double value) {
+  const bool known = value >= 0.0 && value < kEquilibriumClassCount && value == std::floor(value);
+  return known ? static_cast<int>(value) : -1;
 }
 
 std::vector<hsize_t> shape_of(hid_t location, const std::string& path) {

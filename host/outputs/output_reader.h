@@ -32,6 +32,27 @@ struct OpenAnalysisFile {
 // format_version other than 1.
 OpenAnalysisFile open_analysis_file(const std::string& path);
 
+// A map as the report shows it, read at every stride-th node: the first column at x_first, the
+// last at x_last (likewise rows in y). The same layout as the plotting grid (plot/grid_samples.h),
+// which the report converts it to; plotting sits above this layer, so the readers cannot fill it.
+struct SampledImage {
+  double x_first = 0.0;
+  double x_last = 1.0;
+  double y_first = 0.0;
+  double y_last = 1.0;
+  int columns = 0;
+  int rows = 0;
+  std::vector<double> values;  // values[row * columns + column]; NaN where there is no value
+};
+
+// The RIC axis of a `ric_axis` attribute: 0 for "x", 1 for "y", 2 for "z", -1 otherwise.
+int ric_axis_index(const std::string& axis);
+
+constexpr int kEquilibriumClassCount = 3;  // 0 stable, 1 gyroscopically_stable, 2 unstable
+
+// A class code read from a file as a number: 0..2, or -1 for anything else (NaN included).
+int class_code(double value);
+
 // A numeric dataset read as doubles; InputError unless its shape is `dims` (0 in dims: any
 // length along that axis). The caller bounds the size through the shape it accepts.
 std::vector<double> read_doubles(hid_t location, const std::string& path,

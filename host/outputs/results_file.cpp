@@ -15,9 +15,6 @@
 namespace eglider {
 namespace {
 
-constexpr const char* kResultsFormat = "eglider-results";
-constexpr int kResultsFormatVersion = 1;
-
 std::string file_text(const std::string& path) {
   std::ifstream in(path);
   std::ostringstream text;

@@ -13,6 +13,9 @@
 
 namespace eglider {
 
+inline constexpr const char* kResultsFormat = "eglider-results";
+inline constexpr int kResultsFormatVersion = 1;
+
 // Writes through `path`.partial renamed into place, so a failed run leaves no complete-looking
 // file. `field` is null for analytic fields.
 void write_results_file(const std::string& path, const CampaignSettings& settings,

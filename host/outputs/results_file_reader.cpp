@@ -4,14 +4,13 @@
 
 #include <fmt/format.h>
 
+#include "fields/formats/native_field_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/outputs/results_file.h"
 
 namespace eglider {
 namespace {
-
-constexpr const char* kResultsFormat = "eglider-results";
-constexpr int kResultsFormatVersion = 1;
 
 std::vector<std::string> split_names(const std::string& text) {
   std::vector<std::string> names;
@@ -163,9 +162,9 @@ void require_results_file(const std::string& path) {
   }
   const std::string format = h5::read_string_attribute(file, "format");
   if (format != kResultsFormat) {
-    throw InputError("'" + path + "' is an " + format +
-                     " file, not an eglider results file (eglider-results)" +
-                     (format == "eglider-field" ? "" : "; pass analysis outputs with --analysis"));
+    throw InputError(
+        "'" + path + "' is an " + format + " file, not an eglider results file (" + kResultsFormat +
+        ")" + (format == kNativeFieldFormat ? "" : "; pass analysis outputs with --analysis"));
   }
   const double version = h5::has_attribute(file, "format_version")
                              ? h5::read_double_attribute(file, "format_version")

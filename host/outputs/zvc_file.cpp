@@ -1,14 +1,12 @@
 #include "host/outputs/zvc_file.h"
 
+#include "analysis/analysis_model.h"
 #include "host/base/atomic_file.h"
 #include "host/base/hdf5.h"
 #include "host/base/output_header.h"
 
 namespace eglider {
 namespace {
-
-constexpr const char* kZvcFormat = "eglider-zvc";
-constexpr int kZvcFormatVersion = 1;
 
 void write_map_group(hid_t file, const ZeroVelocityMap& map) {
   h5::Handle group = h5::create_group(file, "zvc");
@@ -18,7 +16,7 @@ void write_map_group(hid_t file, const ZeroVelocityMap& map) {
   h5::write_double_attribute(group, "offset_m", axes.offset_m);
   h5::write_double_vector_attribute(group, "extent_m", {map.extent_m.begin(), map.extent_m.end()});
   h5::write_double_attribute(group, "charge_to_mass_C_kg", map.charge_to_mass_C_kg);
-  h5::write_string_attribute(group, "convention", kJacobiConvention);
+  h5::write_string_attribute(group, "convention", kPotentialConvention);
   h5::write_string_attribute(group, "units",
                              "U_m2_s2 and jacobi_C_m2_s2: m2 s-2; positions and axes: m (RIC)");
   h5::write_string_attribute(group, "layout",
@@ -48,7 +46,7 @@ void write_map_group(hid_t file, const ZeroVelocityMap& map) {
   h5::write_string_attribute(u, "units", "m2 s-2");
   h5::write_string_attribute(u, "long_name",
                              "effective potential U (study eq. 37); NaN inside the body");
-  h5::write_string_attribute(u, "convention", kJacobiConvention);
+  h5::write_string_attribute(u, "convention", kPotentialConvention);
   attach(u);
 
   const std::vector<int> flags(map.flags.begin(), map.flags.end());
@@ -82,7 +80,7 @@ void write_equilibria_group(hid_t file, const ZeroVelocityMap& map) {
     stable_1d[k] = q.stable_1d ? 1 : 0;
     mode_types.push_back(q.stability.mode_type);
   }
-  h5::write_string_attribute(group, "convention", kJacobiConvention);
+  h5::write_string_attribute(group, "convention", kPotentialConvention);
   h5::write_string_attribute(group, "note",
                              "equilibria (grad U = 0) within half a pixel of the plane; the "
                              "zero-velocity curve through each is the contour 2U = jacobi_C");

@@ -9,8 +9,8 @@
 
 namespace eglider {
 
-// The map's equilibria convention, stated in every output where U appears.
-inline constexpr const char* kJacobiConvention = "C = |v|^2 + 2U; motion is confined to 2U <= C";
+inline constexpr const char* kZvcFormat = "eglider-zvc";
+inline constexpr int kZvcFormatVersion = 1;
 
 // `field` is describe_field's JSON of the campaign's field (its synthetic flag included).
 void write_zero_velocity_map_file(const std::string& path, const ZeroVelocityMap& map,

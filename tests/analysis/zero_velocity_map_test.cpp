@@ -225,7 +225,7 @@ TEST_CASE("The HDF5 file holds the map, its axes, the mask and the equilibria", 
   const h5::Handle group = h5::open_group(file, "zvc");
   CHECK(h5::read_string_attribute(group, "plane") == "xz");
   CHECK(h5::read_string_attribute(group, "normal_axis") == "y");
-  CHECK(h5::read_string_attribute(group, "convention") == kJacobiConvention);
+  CHECK(h5::read_string_attribute(group, "convention") == kPotentialConvention);
   const h5::Handle u = h5::open_dataset(group, "U_m2_s2");
   CHECK(h5::dataset_dims(u) == std::vector<hsize_t>{11, 31});  // [rows][columns]
   const std::vector<double> stored = h5::read_double_dataset(u);

@@ -4,7 +4,7 @@
 # 3 N^2 x - mu/x^2 + a_p = 0, x = 177.452548 m (tests/analysis/equilibria_test.cpp).
 eglider_cli_case(equilibria_reference_json CODE 0
                  ARGS equilibria campaigns/reference.toml --qm 0 --json
-                 STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": false.*\"convention\": \"U = .*C = \\|v\\|\\^2 \\+ 2 U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
+                 STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": false.*\"convention\": \"U\\(r\\) = .*C = \\|v\\|\\^2 \\+ 2U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
 # The default campaign's synthetic field: the stable sunlit hover point at x = -42 m.
 eglider_cli_case(equilibria_default_stable_sunlit CODE 0
                  ARGS equilibria campaigns/default.toml --qm -6.5642e-5 --json

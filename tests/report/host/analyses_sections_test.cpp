@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/analysis_model.h"
 #include "analysis/report/report_analyses.h"
 #include "analysis/report/report_page.h"
 #include "host/base/hdf5.h"
@@ -175,7 +176,10 @@ TEST_CASE("The zero-velocity section draws the map, its curve and the equilibriu
   CHECK(contains(zvc.html, "gyroscopically stable (0)"));
   CHECK(contains(zvc.html, "unstable (1)"));
   CHECK(contains(zvc.html, "asteroid (R = 14 m)"));
-  CHECK(contains(zvc.html, "Jacobi convention: C = |v|^2 + 2U; motion is confined to 2U &lt;= C"));
+  CHECK(contains(zvc.html,
+                 "Jacobi convention: U(r) = -mu/r - N^2/2 (3x^2 - z^2) + (Q/M) phi_e(r) - a_p . r "
+                 "(study eq. 37), RIC frame; Jacobi integral C = |v|^2 + 2U, motion confined to "
+                 "2U(r) &lt;= C"));
 
   const auto& map = zvc.numbers["maps"][0];
   CHECK(map["resolution"][0] == 33);
@@ -205,7 +209,7 @@ TEST_CASE("The zero-velocity section draws the map, its curve and the equilibriu
   REQUIRE(levels.size() >= 3);
   CHECK(levels[2].get<double>() - levels[1].get<double>() ==
         Approx(levels[1].get<double>() - levels[0].get<double>()).epsilon(1e-9));
-  CHECK(map["convention"] == "C = |v|^2 + 2U; motion is confined to 2U <= C");
+  CHECK(map["convention"] == kPotentialConvention);
 }
 
 TEST_CASE("The equilibria section tables and draws the one equilibrium", "[report]") {
@@ -216,7 +220,7 @@ TEST_CASE("The equilibria section tables and draws the one equilibrium", "[repor
   CHECK(count_of(eq.html, "<svg") == 2);  // x-y and y-z projections
   CHECK(contains(eq.html, "unstable (1)"));
   CHECK(contains(eq.html, "saddle x center x center"));
-  CHECK(contains(eq.html, "2 U(r) &lt;= C"));
+  CHECK(contains(eq.html, "motion confined to 2U(r) &lt;= C"));
   const auto& table = eq.numbers["tables"][0];
   REQUIRE(table["count"] == 1);
   CHECK(table["count_stable"] == 0);

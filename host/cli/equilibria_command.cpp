@@ -13,6 +13,7 @@
 #include "analysis/equilibria.h"
 #include "host/base/errors.h"
 #include "host/cli/cli.h"
+#include "host/cli/option_values.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
 #include "host/outputs/equilibria_file.h"
@@ -20,26 +21,12 @@
 namespace eglider {
 namespace {
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    parts.push_back(
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos)
-      return parts;
-    start = comma + 1;
-  }
-}
-
 // A finite number, or an InputError naming the option and what it expects.
 double parse_number(const std::string& text, const std::string& option, const std::string& what) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+  const std::optional<double> value = finite_number(text);
+  if (!value)
     throw InputError(fmt::format("{}: {} (got '{}')", option, what, text));
-  return value;
+  return *value;
 }
 
 std::vector<double> charge_to_mass_values(const EquilibriaOptions& o) {
@@ -48,7 +35,7 @@ std::vector<double> charge_to_mass_values(const EquilibriaOptions& o) {
   if (!o.qm.empty())
     return {parse_number(o.qm, "--qm", "must be a finite number in C/kg")};
   std::vector<double> values;
-  for (const std::string& part : split(o.qm_list))
+  for (const std::string& part : split_list(o.qm_list))
     values.push_back(
         parse_number(part, "--qm-list", "must be comma-separated finite numbers in C/kg"));
   return values;
@@ -58,7 +45,7 @@ std::vector<double> charge_to_mass_values(const EquilibriaOptions& o) {
 std::optional<std::array<double, 6>> region_option(const EquilibriaOptions& o) {
   if (o.region.empty())
     return std::nullopt;
-  const std::vector<std::string> parts = split(o.region);
+  const std::vector<std::string> parts = split_list(o.region);
   const std::string expected = "expected 6 finite numbers X0,X1,Y0,Y1,Z0,Z1 in RIC metres";
   if (parts.size() != 6)
     throw InputError(fmt::format("--region: {} (got '{}')", expected, o.region));

@@ -1,6 +1,5 @@
 #include "fields/formats/native_field_file.h"
 
-
 #include <cmath>
 
 #include <fmt/format.h>

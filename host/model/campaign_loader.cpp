@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "host/base/errors.h"
 #include "fields/field_symmetry.h"
+#include "host/base/errors.h"
 #include "host/model/campaign_choices.h"
 #include "host/model/dispersion_parser.h"
 #include "host/model/toml_reader.h"

@@ -1,6 +1,7 @@
 #pragma once
 // One Monte Carlo sample, start to finish: draw its parameters, build its models, propagate it
-// with the hold tracker, classify it. The CPU threads and the CUDA kernel both call run_sample.
+// with the hold tracker, classify it. The CPU threads call run_sample; the CUDA backend runs its
+// two halves, draw_sample and simulate_sample, as two kernels.
 #include <cmath>
 
 #include "kernels/dispersion/dispersion_plan.h"
@@ -75,16 +76,25 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
   return setup;
 }
 
+// A sample from its drawn parameters: its models, the propagation with the hold tracker, the
+// outcome. The GPU backend draws in a kernel of its own and runs this from the draws in global
+// memory, so the propagation kernel keeps no per-target array (and no stack frame).
+template <class Field>
+EGLIDER_HD SampleResult simulate_sample(const EngineSettings& s, const Field& field,
+                                        const SampleDraws& draws) {
+  const SampleSetup setup = make_sample_setup(s, draws);
+  const TranslationalRhs<Field> rhs{setup.model, scaled(field, setup.field_scale)};
+  HoldTracker hold{s.hold, s.propagation.events.body_radius_m};
+  const auto run = propagate(rhs, s.propagation, setup.initial, hold);
+  return classify_sample(run, hold, s.propagation.duration_s);
+}
+
 template <class Field>
 EGLIDER_HD SampleResult run_sample(const EngineSettings& s, const Field& field,
                                    const DispersionPlan& plan, long long index,
                                    SampleDraws* draws_out) {
   draw_sample(plan, index, draws_out);
-  const SampleSetup setup = make_sample_setup(s, *draws_out);
-  const TranslationalRhs<Field> rhs{setup.model, scaled(field, setup.field_scale)};
-  HoldTracker hold{s.hold, s.propagation.events.body_radius_m};
-  const auto run = propagate(rhs, s.propagation, setup.initial, hold);
-  return classify_sample(run, hold, s.propagation.duration_s);
+  return simulate_sample(s, field, *draws_out);
 }
 
 }  // namespace eglider

@@ -16,3 +16,21 @@ set_target_properties(eglider_gpu PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
                       POSITION_INDEPENDENT_CODE ON)
 # The zero-velocity map must match the CPU map to a few ulp: no fused multiply-adds in it.
 set_source_files_properties(potential_map.cu PROPERTIES COMPILE_OPTIONS --fmad=false)
+
+# The compiler's resource report of the Monte Carlo kernels, guarded by the ctest
+# gpu:resource_budget (tests/gpu/resource_budget.cmake) on machines without a GPU too.
+list(GET CMAKE_CUDA_ARCHITECTURES 0 eglider_report_arch)
+string(REGEX REPLACE "[^0-9].*$" "" eglider_report_arch "${eglider_report_arch}")
+set(EGLIDER_GPU_RESOURCE_REPORT ${CMAKE_CURRENT_BINARY_DIR}/gpu_engine.resource-usage.txt
+    CACHE INTERNAL "")
+add_custom_command(
+  OUTPUT ${EGLIDER_GPU_RESOURCE_REPORT}
+  COMMAND ${CMAKE_COMMAND} -DNVCC=${CMAKE_CUDA_COMPILER} -DARCH=${eglider_report_arch}
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/gpu_engine.cu -DINCLUDE_DIR=${CMAKE_SOURCE_DIR}
+          -DREPORT=${EGLIDER_GPU_RESOURCE_REPORT}
+          -P ${CMAKE_SOURCE_DIR}/scripts/cuda-resource-report.cmake
+  DEPENDS gpu_engine.cu ${CMAKE_SOURCE_DIR}/scripts/cuda-resource-report.cmake
+  IMPLICIT_DEPENDS CXX ${CMAKE_CURRENT_SOURCE_DIR}/gpu_engine.cu
+  COMMENT "Resource report of the Monte Carlo kernels (registers, stack, spills)"
+  VERBATIM)
+add_custom_target(eglider_gpu_resource_report ALL DEPENDS ${EGLIDER_GPU_RESOURCE_REPORT})

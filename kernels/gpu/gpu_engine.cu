@@ -10,16 +10,25 @@
 namespace eglider {
 namespace {
 
-template <class Field>
-__global__ void sample_kernel(EngineSettings settings, Field field,
-                              const DispersionPlan* __restrict__ plan, long long first,
-                              long long count, SampleResult* results, SampleDraws* draws) {
+constexpr int kThreadsPerBlock = 128;
+
+__global__ void __launch_bounds__(kThreadsPerBlock)
+    draw_kernel(const DispersionPlan* __restrict__ plan, long long first, long long count,
+                SampleDraws* draws) {
   const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
   if (i >= count)
     return;
-  SampleDraws sample_draws;
-  results[i] = run_sample(settings, field, *plan, first + i, &sample_draws);
-  draws[i] = sample_draws;
+  draw_sample(*plan, first + i, &draws[i]);
+}
+
+template <class Field>
+__global__ void __launch_bounds__(kThreadsPerBlock)
+    sample_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
+                  long long count, SampleResult* results) {
+  const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
+  if (i >= count)
+    return;
+  results[i] = simulate_sample(settings, field, draws[i]);
 }
 
 struct HasOutcome {
@@ -72,24 +81,24 @@ void GpuEngine::run_batch(long long first, long long count, SampleResult* result
   }
   EGLIDER_CUDA_CHECK(cudaMemset(s.results.get(), 0, count * sizeof(SampleResult)));
   EGLIDER_CUDA_CHECK(cudaMemset(s.draws.get(), 0, count * sizeof(SampleDraws)));
-  const int block = 128;
+  const int block = kThreadsPerBlock;
   const unsigned grid = static_cast<unsigned>((count + block - 1) / block);
+  draw_kernel<<<grid, block>>>(s.plan.get(), first, count, s.draws.get());
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
   if (s.texture) {
-    sample_kernel<<<grid, block>>>(s.settings, s.texture->sampler(), s.plan.get(), first, count,
-                                   s.results.get(), s.draws.get());
+    sample_kernel<<<grid, block>>>(s.settings, s.texture->sampler(), s.draws.get(), count,
+                                   s.results.get());
   } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
-    sample_kernel<<<grid, block>>>(s.settings, *uniform, s.plan.get(), first, count,
-                                   s.results.get(), s.draws.get());
+    sample_kernel<<<grid, block>>>(s.settings, *uniform, s.draws.get(), count, s.results.get());
   } else {
-    sample_kernel<<<grid, block>>>(s.settings, NoField{}, s.plan.get(), first, count,
-                                   s.results.get(), s.draws.get());
+    sample_kernel<<<grid, block>>>(s.settings, NoField{}, s.draws.get(), count, s.results.get());
   }
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   EGLIDER_CUDA_CHECK(cudaDeviceSynchronize());
   for (int k = 0; k < kSampleOutcomeCount; ++k) {
-    (*outcome_counts)[k] += thrust::count_if(thrust::device, s.results.get(),
-                                             s.results.get() + count,
-                                             HasOutcome{static_cast<SampleOutcome>(k)});
+    (*outcome_counts)[k] +=
+        thrust::count_if(thrust::device, s.results.get(), s.results.get() + count,
+                         HasOutcome{static_cast<SampleOutcome>(k)});
   }
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   EGLIDER_CUDA_CHECK(

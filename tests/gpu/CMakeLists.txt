@@ -5,3 +5,9 @@ add_executable(gpu_tests gpu_main.cpp test_gpu_propagate.cpp test_gpu_field.cpp 
 target_link_libraries(gpu_tests PRIVATE Catch2::Catch2 eglider_outputs eglider_test_support)
 add_test(NAME gpu_tests COMMAND gpu_tests)
 set_tests_properties(gpu_tests PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu)
+
+# No GPU needed: the compiler's register, stack and spill report of the engine kernels.
+add_test(NAME gpu:resource_budget
+         COMMAND ${CMAKE_COMMAND} -DREPORT=${EGLIDER_GPU_RESOURCE_REPORT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/resource_budget.cmake)
+set_tests_properties(gpu:resource_budget PROPERTIES LABELS gpu-static)

@@ -9,6 +9,7 @@
 
 #include "analysis/analysis_model.h"
 #include "analysis/stability.h"
+#include "host/base/choice_table.h"
 
 namespace eglider {
 
@@ -59,6 +60,9 @@ AnalysisModel at_heliocentric_distance(AnalysisModel model, double distance_au);
 double srp_at_body_m_s2(const DynamicsModel& dynamics);
 
 enum class HoverSweepParameter { kRadius, kDistance };
+// The sweeps' names on the command line, in JSON rows and in the hover file.
+inline constexpr ChoiceTable<HoverSweepParameter, 2> kHoverSweepNames{
+    {{"radius", HoverSweepParameter::kRadius}, {"distance_au", HoverSweepParameter::kDistance}}};
 
 struct HoverSweepCurve {
   double value;  // radius (m) or distance (AU)

@@ -36,6 +36,15 @@ std::string_view choice_name(const ChoiceTable<Enum, N>& table, Enum value) {
   return "?";
 }
 
+// The spellings as strings, for CLI11's IsMember check of an option.
+template <class Enum, std::size_t N>
+std::vector<std::string> choice_list_strings(const ChoiceTable<Enum, N>& table) {
+  std::vector<std::string> names;
+  for (const auto& choice : table)
+    names.emplace_back(choice.name);
+  return names;
+}
+
 // The enum value spelled `name`, or nothing.
 template <class Enum, std::size_t N>
 std::optional<Enum> find_choice(const ChoiceTable<Enum, N>& table, std::string_view name) {

@@ -14,6 +14,7 @@
 #include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
 #include "host/engine/backend_comparison.h"
+#include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
 #include "host/outputs/comparison_group.h"
 #include "host/outputs/results_file.h"
@@ -67,7 +68,7 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   cmd->add_option("--samples", o.samples, "Number of samples (default: the campaign's)")
       ->check(CLI::Range(1LL, 100'000'000LL));
   cmd->add_option("--texture", o.texture, "GPU field sampling: precise or hardware-linear")
-      ->check(CLI::IsMember({"precise", "hardware-linear"}));
+      ->check(CLI::IsMember(choice_list_strings(kTextureModeChoices)));
   cmd->add_flag("--json", o.json, "Print one JSON object");
   cmd->add_option("--out", o.out,
                   "Also write the GPU run's results file with the comparison (/comparison)");
@@ -81,7 +82,7 @@ int run_compare_command(const CompareOptions& o) {
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
   request.seed = settings.campaign.seed;
   request.texture_mode =
-      o.texture == "hardware-linear" ? TextureMode::kHardwareLinear : TextureMode::kPrecise;
+      find_choice(kTextureModeChoices, o.texture).value_or(TextureMode::kPrecise);
   const BackendComparison comparison = compare_backends(settings, request);
   const ComparisonRecord& r = comparison.record;
   if (!o.out.empty()) {

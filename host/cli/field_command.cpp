@@ -15,6 +15,7 @@
 #include "fields/synthetic/synthetic_registry.h"
 #include "host/base/errors.h"
 #include "host/cli/cli.h"
+#include "host/model/campaign_choices.h"
 
 namespace eglider {
 namespace {
@@ -62,7 +63,7 @@ void write_field(const FieldData& field, const std::string& path) {
 int generate(const FieldOptions& o) {
   const auto model = make_synthetic_model(o.model, parse_parameters(o.parameters), o.body_radius_m);
   GridGeometry grid = study_grid();
-  if (o.grid == "full") {
+  if (find_choice(kSyntheticGridChoices, o.grid) == SyntheticGridChoice::kFull) {
     if (o.extent.size() != 6 || !(o.spacing_m > 0.0)) {
       throw InputError("--grid full needs --extent x0,x1,y0,y1,z0,z1 and --spacing S (m)");
     }
@@ -202,7 +203,7 @@ void add_field_command(CLI::App& app, FieldOptions& o) {
   gen->add_option("--model", o.model, "uniform, linear, debye-sphere or pic-like")->required();
   gen->add_option("--param", o.parameters, "Model parameter name=value (repeatable)");
   gen->add_option("--grid", o.grid, "study (the paper's quarter grid) or full")
-      ->check(CLI::IsMember({"study", "full"}));
+      ->check(CLI::IsMember(choice_list_strings(kSyntheticGridChoices)));
   gen->add_option("--extent", o.extent, "With --grid full: x0,x1,y0,y1,z0,z1 in RIC, m")
       ->delimiter(',')
       ->expected(6);

@@ -28,10 +28,10 @@ double parse_number(const std::string& text, const std::string& option) {
 std::pair<HoverSweepParameter, std::vector<double>> parse_sweep(const std::string& text) {
   const size_t equals = text.find('=');
   const std::string name = text.substr(0, equals);
-  const std::vector<std::string_view> valid = {"radius", "distance_au"};
-  if (name != valid[0] && name != valid[1]) {
+  const std::optional<HoverSweepParameter> parameter = find_choice(kHoverSweepNames, name);
+  if (!parameter) {
     throw InputError(fmt::format("--sweep {}: unknown sweep '{}'; {}", text, name,
-                                 suggest_name(name, valid, "sweeps")));
+                                 suggest_name(name, choice_names(kHoverSweepNames), "sweeps")));
   }
   const std::string option = "--sweep " + name;
   if (equals == std::string::npos || equals + 1 == text.size())
@@ -46,7 +46,7 @@ std::pair<HoverSweepParameter, std::vector<double>> parse_sweep(const std::strin
     values.push_back(value);
     start = comma + 1;
   }
-  return {name == "radius" ? HoverSweepParameter::kRadius : HoverSweepParameter::kDistance, values};
+  return {*parameter, values};
 }
 
 HoverCurveSettings range_of(const HoverOptions& o, const AnalysisModel& model) {

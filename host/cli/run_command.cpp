@@ -17,6 +17,7 @@
 #include "host/cli/option_values.h"
 #include "host/cli/progress_reporter.h"
 #include "host/engine/campaign_runner.h"
+#include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
 #include "host/outputs/basin_group.h"
@@ -66,7 +67,7 @@ void add_run_command(CLI::App& app, RunOptions& o) {
   cmd->add_option("campaign", o.campaign_path,
                   "Campaign file (TOML); none: the built-in default campaign");
   cmd->add_option("--backend", o.backend, "auto (GPU when present), gpu or cpu")
-      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+      ->check(CLI::IsMember(choice_list_strings(kBackendChoices)));
   cmd->add_option("--samples", o.samples, "Number of samples (default: the campaign's)")
       ->check(CLI::Range(1LL, 10'000'000'000LL));
   cmd->add_option("--seed", o.seed, "Random seed (default: the campaign's)")
@@ -75,7 +76,7 @@ void add_run_command(CLI::App& app, RunOptions& o) {
   cmd->add_option("--threads", o.threads, "CPU threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--texture", o.texture, "GPU field sampling: precise or hardware-linear")
-      ->check(CLI::IsMember({"precise", "hardware-linear"}));
+      ->check(CLI::IsMember(choice_list_strings(kTextureModeChoices)));
   cmd->add_option("--trajectories", o.trajectories,
                   "Store decimated trajectories of the first K samples")
       ->check(CLI::Range(0LL, 100000LL));
@@ -100,7 +101,7 @@ int run_run_command(const RunOptions& o) {
   request.seed = o.seed >= 0 ? static_cast<unsigned long long>(o.seed) : settings.campaign.seed;
   request.threads = o.threads;
   request.texture_mode =
-      o.texture == "hardware-linear" ? TextureMode::kHardwareLinear : TextureMode::kPrecise;
+      find_choice(kTextureModeChoices, o.texture).value_or(TextureMode::kPrecise);
   request.trajectory_samples = o.trajectories;
   request.trajectory_every = o.trajectory_every;
   settings.campaign.samples = request.samples;

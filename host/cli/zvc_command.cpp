@@ -16,6 +16,7 @@
 #include "host/base/errors.h"
 #include "host/cli/cli.h"
 #include "host/cli/option_values.h"
+#include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
 #include "host/outputs/zvc_file.h"
@@ -180,7 +181,7 @@ void add_zvc_command(CLI::App& app, ZvcOptions& o) {
                   "domain, or +-300 m without a gridded field)");
   cmd->add_option("--resolution", o.resolution, "NX,NY pixels (default 512,512; 2 to 16384)");
   cmd->add_option("--backend", o.backend, "auto (GPU when present), gpu or cpu")
-      ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
+      ->check(CLI::IsMember(choice_list_strings(kBackendChoices)));
   cmd->add_option("--threads", o.threads, "CPU threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--out", o.out, "Write the map as HDF5 (FILE.h5)");

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fields/field_data.h"
+#include "host/base/choice_table.h"
 #include "host/engine/outcome_statistics.h"
 #include "host/engine/sample_batch.h"
 #include "host/engine/sample_trajectories.h"
@@ -20,6 +21,10 @@ struct RunInfo {
   double runtime_s;
   unsigned long long seed;
 };
+
+// --texture: how the GPU samples a gridded field (kernels/gpu/gpu_field.h).
+inline constexpr ChoiceTable<TextureMode, 2> kTextureModeChoices{
+    {{"precise", TextureMode::kPrecise}, {"hardware-linear", TextureMode::kHardwareLinear}}};
 
 struct RunRequest {
   BackendChoice backend = BackendChoice::kAuto;

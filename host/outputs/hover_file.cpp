@@ -89,7 +89,7 @@ nlohmann::ordered_json sweep_json(const HoverSweepResult& sweep) {
 }  // namespace
 
 const char* hover_sweep_name(HoverSweepParameter parameter) {
-  return parameter == HoverSweepParameter::kRadius ? "radius" : "distance_au";
+  return choice_name(kHoverSweepNames, parameter).data();
 }
 
 nlohmann::ordered_json hover_json(const HoverReport& r) {

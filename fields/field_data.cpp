@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "host/base/errors.h"
+#include "host/base/memory_limit.h"
 
 namespace eglider {
 
@@ -20,7 +21,24 @@ void check_claimed_node_count(long long nx, long long ny, long long nz,
         "{}: grid of {} x {} x {} nodes exceeds the limit of {} nodes; refusing to allocate",
         source_name, nx, ny, nz, kMaxFieldNodes));
   }
+  // Four doubles a node, and one more while a component is read from the file, before any of
+  // them is allocated.
+  require_memory(fmt::format("{}: a grid of {} x {} x {} nodes", source_name, nx, ny, nz),
+                 5.0 * sizeof(double) * static_cast<double>(nx * ny * nz));
 }
+
+namespace {
+
+// A NaN placement would put the field nowhere and every sample outside it: a silent zero field.
+void require_finite_point(const double (&point)[3], const char* name,
+                          const std::string& source_name) {
+  if (std::isfinite(point[0]) && std::isfinite(point[1]) && std::isfinite(point[2]))
+    return;
+  throw InputError(fmt::format("{}: {} must be three finite numbers in m (got [{}, {}, {}])",
+                               source_name, name, point[0], point[1], point[2]));
+}
+
+}  // namespace
 
 void validate_field_data(const FieldData& field, const std::string& source_name) {
   const GridGeometry& g = field.geometry;
@@ -50,6 +68,8 @@ void validate_field_data(const FieldData& field, const std::string& source_name)
   }
   const double origin[3] = {g.grid_origin_m.x, g.grid_origin_m.y, g.grid_origin_m.z};
   const double center[3] = {g.body_center_grid_m.x, g.body_center_grid_m.y, g.body_center_grid_m.z};
+  require_finite_point(origin, "grid origin", source_name);
+  require_finite_point(center, "body_center_grid_m", source_name);
   const bool mirrored[3] = {false, mirrors_y(g.symmetry), mirrors_z(g.symmetry)};
   for (int a = 1; a < 3; ++a) {
     if (mirrored[a] && std::fabs(origin[a] - center[a]) > 1e-9 * spacing[a]) {

@@ -16,6 +16,9 @@ function(eglider_add_catch_test name)
   catch_discover_tests(${name} EXTRA_ARGS --warn NoTests TEST_PREFIX "${name}:")
 endfunction()
 
+file(GLOB EGLIDER_BASE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/base/*.cpp)
+eglider_add_catch_test(base_tests SOURCES ${EGLIDER_BASE_TEST_SOURCES} LIBRARIES eglider_base)
+
 file(GLOB EGLIDER_PHYSICS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp)
 eglider_add_catch_test(physics_tests SOURCES ${EGLIDER_PHYSICS_TEST_SOURCES}
                        LIBRARIES eglider_core Eigen3::Eigen)

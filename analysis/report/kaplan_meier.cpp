@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 
 namespace eglider {
@@ -38,13 +37,20 @@ KaplanMeierCurve kaplan_meier(const std::vector<double>& time, const std::vector
                               double z) {
   if (time.size() != event.size())
     throw std::invalid_argument("kaplan_meier: time and event differ in length");
-  std::vector<std::size_t> order(time.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
+  // Only finite times are ordered: a NaN breaks the sort's ordering and never equals itself,
+  // which would stall the loop over tied times below.
+  std::vector<std::size_t> order;
+  order.reserve(time.size());
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (std::isfinite(time[i]))
+      order.push_back(i);
+  }
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return time[a] < time[b]; });
 
   KaplanMeierCurve curve;
-  curve.subjects = static_cast<long long>(time.size());
+  curve.subjects = static_cast<long long>(order.size());
+  curve.non_finite = static_cast<long long>(time.size() - order.size());
   long long at_risk = curve.subjects;
   double survival = 1.0;
   double greenwood_sum = 0.0;

@@ -19,7 +19,8 @@ struct KaplanMeierStep {
 };
 
 struct KaplanMeierCurve {
-  long long subjects = 0;
+  long long subjects = 0;    // subjects with a finite time: the ones the curve is estimated from
+  long long non_finite = 0;  // subjects whose time is NaN or infinite: left out, and counted
   long long events = 0;
   std::vector<KaplanMeierStep> steps;  // one per distinct event time, ascending; S = 1 before
   // inf { t : S(t) <= 0.5 }, and its interval from the band (Brookmeyer and Crowley 1982):
@@ -31,7 +32,9 @@ struct KaplanMeierCurve {
 
 // `event[i]` true: subject i had the event at time[i]; false: it was censored at time[i]. At a
 // tie, events come before censorings (a subject censored at t_j was at risk at t_j). z is the
-// normal quantile of the band (1.96 for 95%). Where S = 0 the band collapses to [0, 0].
+// normal quantile of the band (1.96 for 95%). Where S = 0 the band collapses to [0, 0]. A time
+// that is NaN or infinite has no place on the time axis: that subject is left out and counted
+// in `non_finite`, so the caller can say so.
 KaplanMeierCurve kaplan_meier(const std::vector<double>& time, const std::vector<bool>& event,
                               double z = 1.959963984540054);
 

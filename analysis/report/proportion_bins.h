@@ -20,7 +20,8 @@ struct ProportionBin {
 // at k = n (where the closed form leaves rounding residue such as 1e-19).
 ProportionInterval wilson_95(long long k, long long n);
 
-// Up to `bins` bins of (nearly) equal counts over the sorted covariate (quantile bins). A run of
+// Up to `bins` bins of (nearly) equal counts over the sorted covariate, which must be finite (a
+// NaN has no place in the order; the caller counts and leaves it out) (quantile bins). A run of
 // equal values is never split between bins, so discrete covariates (list draws) get one bin per
 // value at most and bins can hold more than n / bins. Empty input: no bins.
 std::vector<ProportionBin> quantile_bins(const std::vector<double>& covariate,

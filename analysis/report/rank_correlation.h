@@ -6,8 +6,8 @@
 
 namespace eglider {
 
-// Ranks 1..n; tied values share the mean of the ranks they span (1, 2.5, 2.5, 4 for
-// 10, 20, 20, 30).
+// Ranks 1..n of finite values (the caller leaves out NaN and infinities); tied values share the
+// mean of the ranks they span (1, 2.5, 2.5, 4 for 10, 20, 20, 30).
 std::vector<double> average_ranks(const std::vector<double>& values);
 
 // Pearson's correlation; NaN when either series is constant or shorter than 2.

@@ -27,6 +27,7 @@ struct Driver {
   std::vector<ProportionBin> bins;
   Homogeneity homogeneity;
   bool constant = false;
+  long long non_finite = 0;  // samples whose value is NaN or infinite: left out of the ranking
 };
 
 std::vector<Driver> drivers_of(const CampaignResults& r, const std::vector<bool>& held) {
@@ -38,14 +39,23 @@ std::vector<Driver> drivers_of(const CampaignResults& r, const std::vector<bool>
       d.component = p.dimension == 1 ? -1 : c;
       d.name = p.dimension == 1 ? p.target : p.target + " " + "xyz"[c];
       d.units = p.units;
-      for (std::size_t i = 0; i < held.size(); ++i)
-        d.values.push_back(p.values[i * p.dimension + c]);
+      // Ranks and bins need ordered values: a NaN or infinite value is counted and left out.
+      std::vector<bool> held_of_value;
+      for (std::size_t i = 0; i < held.size(); ++i) {
+        const double value = p.values[i * p.dimension + c];
+        if (!std::isfinite(value)) {
+          ++d.non_finite;
+          continue;
+        }
+        d.values.push_back(value);
+        held_of_value.push_back(held[i]);
+      }
       const auto [lo, hi] = std::minmax_element(d.values.begin(), d.values.end());
-      d.constant = *lo == *hi;
-      std::vector<double> held_value(held.begin(), held.end());
+      d.constant = d.values.empty() || *lo == *hi;
+      std::vector<double> held_value(held_of_value.begin(), held_of_value.end());
       d.correlation = spearman_correlation(d.values, held_value);
       if (!d.constant)
-        d.bins = quantile_bins(d.values, held, kBins);
+        d.bins = quantile_bins(d.values, held_of_value, kBins);
       d.homogeneity = bin_homogeneity(d.bins);
       drivers.push_back(std::move(d));
     }
@@ -100,6 +110,24 @@ std::string bins_figure(const Driver& d, double overall) {
                           "Spearman rho = {}, Cramér's V = {}.",
                           d.bins.size(), d.name, report::number(d.correlation.rho, 3),
                           report::number(d.homogeneity.cramers_v, 3)));
+}
+
+// One visible line per parameter with non-finite values, so a ranking over fewer samples than
+// the campaign ran never passes unnoticed.
+std::string non_finite_note(const std::vector<Driver>& drivers) {
+  std::string names;
+  for (const Driver& d : drivers) {
+    if (d.non_finite == 0)
+      continue;
+    names += (names.empty() ? "" : ", ") + d.name + " (" + std::to_string(d.non_finite) + ")";
+  }
+  if (names.empty())
+    return "";
+  return report::paragraph(
+      fmt::format("Non-finite parameter values (NaN or infinite) left out of the ranking and the "
+                  "bins, samples per parameter: {}.",
+                  names),
+      "data-warning");
 }
 
 }  // namespace
@@ -174,11 +202,13 @@ ReportSection drivers_section(const CampaignResults& r) {
                             {"p_value", report::json_number(d.homogeneity.p_value)},
                             {"cramers_v", report::json_number(d.homogeneity.cramers_v)}};
     entry["bins"] = bins;
+    entry["non_finite"] = d.non_finite;
     parameters.push_back(entry);
     if (!d.bins.empty())
       figures += bins_figure(d, r.hold_probability);
   }
   s.html += report::render_table(table);
+  s.html += non_finite_note(drivers);
   s.html += "<div class=\"figure-grid\">\n" + figures + "</div>\n";
   s.numbers["parameters"] = parameters;
   return s;

@@ -12,6 +12,7 @@
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/output_paths.h"
 #include "host/outputs/results_file_reader.h"
 
 namespace eglider {
@@ -143,24 +144,11 @@ WrittenReport write_report(const std::string& results_path,
   WrittenReport written;
   written.html_path = html_path.empty() ? default_report_path(results_path) : html_path;
   written.json_path = report_json_path(written.html_path);
-  const auto same_file = [](const std::string& a, const std::string& b) {
-    std::error_code error_a, error_b;
-    const std::filesystem::path canonical_a = std::filesystem::weakly_canonical(a, error_a);
-    const std::filesystem::path canonical_b = std::filesystem::weakly_canonical(b, error_b);
-    return error_a || error_b ? a == b : canonical_a == canonical_b;
-  };
-  for (const std::string& input : [&] {
-         std::vector<std::string> inputs = analysis_paths;
-         inputs.push_back(results_path);
-         return inputs;
-       }()) {
-    if (same_file(input, written.html_path) || same_file(input, written.json_path)) {
-      throw InputError("report output '" + written.html_path +
-                       "' (or its .json) would overwrite "
-                       "the input '" +
-                       input + "'");
-    }
-  }
+  std::vector<InputFile> inputs{{"results file", results_path}};
+  for (const std::string& path : analysis_paths)
+    inputs.push_back({"analysis file", path});
+  refuse_output_over_inputs("report output", written.html_path, inputs);
+  refuse_output_over_inputs("report output", written.json_path, inputs);
 
   const CampaignResults results = read_campaign_results(results_path);
   const ReportPage page = build_page(results, analysis_paths);

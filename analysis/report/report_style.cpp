@@ -23,6 +23,7 @@ nav.toc h2 { border: none; margin: 0.3rem 0; font-size: 1.05rem; }
 nav.toc ol { margin: 0.2rem 0 0.4rem; padding-left: 1.4rem; columns: 2; }
 nav.toc a { color: #0b5394; text-decoration: none; }
 .headline { font-size: 1.1rem; }
+.data-warning { border-left: 4px solid #d55e00; background: #fff1e6; padding: 0.3rem 0.7rem; }
 .description { font-style: italic; color: #333; }
 table { border-collapse: collapse; margin: 0.6rem 0 1rem; font-size: 0.9rem; }
 caption { text-align: left; font-weight: 600; padding: 0.2rem 0; }

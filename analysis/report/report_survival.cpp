@@ -26,6 +26,16 @@ std::string time_text(double t_s, TimeUnit unit) {
   return report::number(t_s / unit.seconds, 4) + " " + unit.name;
 }
 
+// 0 when no value is finite: the curve is then empty and the figure spans nothing.
+double largest_finite(const std::vector<double>& values) {
+  double largest = 0.0;
+  for (double v : values) {
+    if (std::isfinite(v))
+      largest = std::max(largest, v);
+  }
+  return largest;
+}
+
 }  // namespace
 
 ReportSection survival_section(const CampaignResults& r) {
@@ -36,12 +46,12 @@ ReportSection survival_section(const CampaignResults& r) {
   long long numerical_censored = 0;
   for (std::size_t i = 0; i < event.size(); ++i) {
     event[i] = hold_lost_event(r, i);
-    numerical_censored += !event[i] && r.outcome[i] != 0;
+    numerical_censored += std::isfinite(r.hold_time_s[i]) && !event[i] && r.outcome[i] != 0;
   }
   const KaplanMeierCurve curve = kaplan_meier(r.hold_time_s, event);
   double duration_s = report::json_double(r.resolved, {"propagation", "duration"});
   if (!std::isfinite(duration_s))
-    duration_s = *std::max_element(r.hold_time_s.begin(), r.hold_time_s.end());
+    duration_s = largest_finite(r.hold_time_s);
   const TimeUnit unit = time_unit(duration_s);
 
   plot::StepMark step;
@@ -104,6 +114,14 @@ ReportSection survival_section(const CampaignResults& r) {
       curve.subjects, curve.events, censored, censored - numerical_censored,
       time_text(duration_s, unit), numerical_censored, report::number(end.survival, 4),
       report::interval(end.lower, end.upper), median_text));
+  if (curve.non_finite > 0) {
+    s.html += report::paragraph(
+        fmt::format(
+            "{} of {} samples have a hold time that is NaN or infinite (a corrupted or non-finite "
+            "results file): they are left out of the survival estimate.",
+            curve.non_finite, curve.subjects + curve.non_finite),
+        "data-warning");
+  }
   s.html += report::figure(
       figure,
       std::string(
@@ -130,6 +148,7 @@ ReportSection survival_section(const CampaignResults& r) {
   s.numbers["events"] = curve.events;
   s.numbers["censored"] = censored;
   s.numbers["censored_numerical"] = numerical_censored;
+  s.numbers["non_finite_hold_time"] = curve.non_finite;
   s.numbers["duration_s"] = duration_s;
   s.numbers["survival_at_duration"] = end.survival;
   s.numbers["survival_at_duration_ci95"] = {end.lower, end.upper};

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 #include "host/base/errors.h"
 
@@ -13,6 +15,7 @@ namespace eglider {
 
 AtomicFile::AtomicFile(std::string path)
     : path_(std::move(path)), temporary_path_(path_ + ".partial") {
+  require_writable(path_);
   out_.open(temporary_path_, std::ios::out | std::ios::trunc);
   if (!out_) {
     throw InputError("cannot write '" + path_ + "': " + std::strerror(errno));
@@ -37,6 +40,10 @@ void AtomicFile::commit() {
 }
 
 void require_writable(const std::string& path) {
+  // A directory would only fail at the final rename, after the whole run.
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError("cannot write '" + path + "': it is a directory; give a file name");
   const std::string partial = path + ".partial";
   std::FILE* probe = std::fopen(partial.c_str(), "wb");
   if (!probe)

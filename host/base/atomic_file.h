@@ -26,7 +26,8 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// InputError "cannot write 'path': reason" unless `path`.partial can be created: long runs call
+// InputError "cannot write 'path': reason" when `path` is a directory or `path`.partial cannot
+// be created: long runs call
 // it before they start, so a bad --out fails in a second rather than after the run.
 void require_writable(const std::string& path);
 

@@ -3,9 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <string_view>
+#include <vector>
 
 #include "build_info.h"
+#include "host/base/did_you_mean.h"
 #include "host/base/errors.h"
+#include "host/base/memory_limit.h"
 #include "host/base/shell_quote.h"
 #include "host/cli/compare_command.h"
 #include "host/cli/equilibria_command.h"
@@ -18,6 +23,29 @@
 #include "host/cli/zvc_command.h"
 
 namespace eglider {
+namespace {
+
+// CLI11 would only say that an argument was not expected; the user typed a command name, so
+// the message names it and lists the commands there are.
+std::optional<std::string> unknown_command_message(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-' || argv[1][0] == '\0')
+    return std::nullopt;
+  const std::string typed = argv[1];
+  std::vector<std::string_view> names;
+  std::string list;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->get_name() == typed)
+      return std::nullopt;
+    names.push_back(command->get_name());
+    list += (list.empty() ? "" : ", ") + command->get_name();
+  }
+  const std::string suggestion = suggest_name(typed, names, "commands");
+  const bool close = suggestion.rfind("did you mean", 0) == 0;
+  return "unknown command '" + typed + "'; " + (close ? suggestion + "; " : "") +
+         "valid commands: " + list;
+}
+
+}  // namespace
 
 int run_cli(int argc, char** argv) {
   CLI::App app{
@@ -26,6 +54,12 @@ int run_cli(int argc, char** argv) {
   app.set_version_flag("--version", std::string("eglider ") + build_info::kVersion + " (git " +
                                         build_info::kGitSha + ")");
   app.require_subcommand(1);
+  // Accepted before or after the command's name (fallthrough): eglider run --max-memory 8G ...
+  std::string max_memory;
+  app.add_option("--max-memory", max_memory,
+                 "Refuse inputs that need more memory than this, bytes with K, M, G or T "
+                 "(default: half the physical memory)");
+  app.fallthrough();
   PropagateOptions propagate;
   add_propagate_command(app, propagate);
   ValidateOptions validate;
@@ -46,6 +80,10 @@ int run_cli(int argc, char** argv) {
   add_report_command(app, report);
   // Results files record how they were made, so a report can show the command to rerun.
   run.command_line = compare.command_line = quoted_command_line(argc, argv);
+  if (const auto message = unknown_command_message(app, argc, argv)) {
+    std::cerr << "eglider: error: " << *message << '\n';
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,6 +92,8 @@ int run_cli(int argc, char** argv) {
     return code == 0 ? kExitSuccess : kExitBadInput;
   }
   try {
+    if (!max_memory.empty())
+      set_memory_limit_bytes(parse_memory_size("--max-memory", max_memory));
     if (app.got_subcommand("propagate"))
       return run_propagate_command(propagate);
     if (app.got_subcommand("validate"))

@@ -13,6 +13,7 @@
 #include "host/base/output_header.h"
 #include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
+#include "host/cli/option_values.h"
 #include "host/engine/backend_comparison.h"
 #include "host/model/campaign_loader.h"
 #include "host/outputs/comparison_group.h"
@@ -76,7 +77,7 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
 int run_compare_command(const CompareOptions& o) {
   const CampaignSettings settings = load_campaign_or_default(o.campaign_path);
   if (!o.out.empty())
-    require_writable(o.out);
+    check_hdf5_output("--out", o.out, settings);
   RunRequest request;
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
   request.seed = settings.campaign.seed;

@@ -111,6 +111,8 @@ int run_equilibria_command(const EquilibriaOptions& o) {
   const std::vector<double> qm = charge_to_mass_values(o);
   const std::optional<std::array<double, 6>> region = region_option(o);
   const CampaignSettings settings = load_campaign_file(o.campaign_path);
+  if (!o.out.empty())
+    check_hdf5_output("--out", o.out, settings);
   EquilibriaReport report{settings, make_analysis_model(settings), {}, qm, {}};
   EquilibriumSearchSettings search;
   search.region_m = region ? *region : default_analysis_region_m(report.model);

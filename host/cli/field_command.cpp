@@ -14,7 +14,9 @@
 #include "fields/synthetic/synthetic_grid.h"
 #include "fields/synthetic/synthetic_registry.h"
 #include "host/base/errors.h"
+#include "host/base/output_paths.h"
 #include "host/cli/cli.h"
+#include "host/cli/option_values.h"
 
 namespace eglider {
 namespace {
@@ -176,6 +178,7 @@ int sample(const FieldOptions& o) {
 }
 
 int convert(const FieldOptions& o) {
+  refuse_output_over_inputs("output", o.output, {{"input field file", o.input}});
   const FieldData field = load_field_file(o.input, placement_of(o));
   write_field(field, o.output);
   std::cout << fmt::format("wrote {}{}\n", o.output,
@@ -189,7 +192,8 @@ void add_placement_options(CLI::App* cmd, FieldOptions& o) {
   cmd->add_option("--body-center", o.body_center,
                   "Body centre in the file's grid coordinates, m (X,Y,Z)")
       ->delimiter(',')
-      ->expected(3);
+      ->expected(3)
+      ->check(finite_number_check());
 }
 
 }  // namespace
@@ -205,9 +209,12 @@ void add_field_command(CLI::App& app, FieldOptions& o) {
       ->check(CLI::IsMember({"study", "full"}));
   gen->add_option("--extent", o.extent, "With --grid full: x0,x1,y0,y1,z0,z1 in RIC, m")
       ->delimiter(',')
-      ->expected(6);
-  gen->add_option("--spacing", o.spacing_m, "With --grid full: node spacing, m");
-  gen->add_option("--body-radius", o.body_radius_m, "Body radius, m (default 14)");
+      ->expected(6)
+      ->check(finite_number_check());
+  gen->add_option("--spacing", o.spacing_m, "With --grid full: node spacing, m")
+      ->check(finite_number_check());
+  gen->add_option("--body-radius", o.body_radius_m, "Body radius, m (default 14)")
+      ->check(finite_number_check());
   gen->add_option("--out", o.output, "Output file (.h5 or .vti)")->required();
   gen->add_option("--vti", o.vti_output, "Also write a ParaView .vti file");
 
@@ -222,7 +229,8 @@ void add_field_command(CLI::App& app, FieldOptions& o) {
   sample_cmd->add_option("--at", o.at, "RIC position X,Y,Z in m")
       ->delimiter(',')
       ->expected(3)
-      ->required();
+      ->required()
+      ->check(finite_number_check());
   sample_cmd->add_flag("--json", o.json, "Print one JSON object");
   add_placement_options(sample_cmd, o);
 

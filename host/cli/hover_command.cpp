@@ -71,11 +71,13 @@ void add_hover_command(CLI::App& app, HoverOptions& o) {
       "hover", "Q/M that hovers on the sub-solar line, its stability, and its sensitivity");
   cmd->add_option("campaign", o.campaign_path, "Campaign file (TOML)")->required();
   cmd->add_option_function<double>(
-      "--from", [&o](const double& x) { o.from_m = x; },
-      "First x, m (default: the field's domain, or -300 without a field)");
+         "--from", [&o](const double& x) { o.from_m = x; },
+         "First x, m (default: the field's domain, or -300 without a field)")
+      ->check(finite_number_check());
   cmd->add_option_function<double>(
-      "--to", [&o](const double& x) { o.to_m = x; },
-      "Last x, m (default: the field's domain, or 300 without a field)");
+         "--to", [&o](const double& x) { o.to_m = x; },
+         "Last x, m (default: the field's domain, or 300 without a field)")
+      ->check(finite_number_check());
   cmd->add_option("--points", o.points, "Points from --from to --to (default 241)")
       ->check(CLI::Range(2, 1000000));
   cmd->add_option("--sweep", o.sweeps,
@@ -95,6 +97,8 @@ int run_hover_command(const HoverOptions& o) {
     }
   }
   const CampaignSettings settings = load_campaign_file(o.campaign_path);
+  if (!o.out.empty())
+    check_hdf5_output("--out", o.out, settings);
   HoverReport report{settings, make_analysis_model(settings), {}, {}, {}};
   report.range = range_of(o, report.model);
   report.rows = hover_curve(report.model, report.range);

@@ -1,10 +1,17 @@
 #include "host/cli/option_values.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 
+#include "host/base/atomic_file.h"
+#include "host/base/errors.h"
+#include "host/base/output_paths.h"
 #include "host/model/campaign_choices.h"
+#include "host/model/campaign_loader.h"
 
 namespace eglider {
 
@@ -19,6 +26,28 @@ std::optional<double> finite_number(const std::string& text) {
   return value;
 }
 
+CLI::Validator finite_number_check() {
+  return CLI::Validator(
+      [](std::string& text) {
+        return finite_number(text) ? std::string() : "must be a finite number (got '" + text + "')";
+      },
+      "FINITE", "finite number");
+}
+
+unsigned long long parse_seed(const std::string& option, const std::string& text) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  // from_chars takes no sign, no spaces and no fraction, and reports overflow instead of
+  // clamping it.
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end) {
+    throw InputError(option + ": must be a whole number from 0 to " +
+                     std::to_string(std::numeric_limits<std::uint64_t>::max()) + " (got '" + text +
+                     "')");
+  }
+  return value;
+}
+
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -30,6 +59,13 @@ std::vector<std::string> split_list(const std::string& text) {
       return parts;
     start = comma + 1;
   }
+}
+
+void check_hdf5_output(const std::string& option, const std::string& path,
+                       const CampaignSettings& settings) {
+  require_writable(path);  // first: a directory is named as one, whatever its extension
+  refuse_output_over_inputs(option, path, campaign_input_files(settings));
+  require_hdf5_extension(option, path);
 }
 
 BackendChoice backend_option(const std::string& name, BackendChoice campaign_choice) {

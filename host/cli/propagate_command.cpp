@@ -8,6 +8,7 @@
 
 #include "build_info.h"
 #include "host/base/atomic_file.h"
+#include "host/base/output_paths.h"
 #include "host/cli/cli.h"
 #include "host/engine/nominal_propagation.h"
 #include "host/engine/outcome_names.h"
@@ -109,8 +110,10 @@ int run_propagate_command(const PropagateOptions& options) {
   const CampaignSettings settings = load_campaign_file(options.campaign_path);
   // Open the CSV before the run so a bad path fails fast, before any work.
   std::unique_ptr<AtomicFile> csv;
-  if (!options.csv_path.empty())
+  if (!options.csv_path.empty()) {
+    refuse_output_over_inputs("--csv", options.csv_path, campaign_input_files(settings));
     csv = std::make_unique<AtomicFile>(options.csv_path);
+  }
   const NominalTrajectory run = propagate_nominal(settings, csv ? options.every : 0);
   if (csv)
     write_csv(*csv, run);

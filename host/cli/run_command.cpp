@@ -11,7 +11,9 @@
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/memory_limit.h"
 #include "host/base/output_header.h"
+#include "host/base/output_paths.h"
 #include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
 #include "host/cli/option_values.h"
@@ -59,6 +61,23 @@ nlohmann::ordered_json basin_json(const BasinMap& basin) {
           {"other_equilibria", others}};
 }
 
+// The report beside the results (.html, .json) against the campaign and field file, and against
+// the results it is made from.
+void refuse_report_over_inputs(const CampaignSettings& settings, const std::string& output,
+                               bool with_report) {
+  if (!with_report)
+    return;
+  std::vector<InputFile> inputs = campaign_input_files(settings);
+  inputs.push_back({"results file", output});
+  const std::string html = default_report_path(output);
+  refuse_output_over_inputs("the report of --out", html, inputs);
+  refuse_output_over_inputs("the report of --out", report_json_path(html), inputs);
+}
+
+// Results are held in memory until the file is written: each sample's result and draws, and the
+// same again while the columns are copied out for HDF5 (about 380 bytes a sample in all).
+constexpr double kBytesPerSample = 2.0 * (sizeof(SampleResult) + sizeof(SampleDraws));
+
 }  // namespace
 
 void add_run_command(CLI::App& app, RunOptions& o) {
@@ -69,8 +88,8 @@ void add_run_command(CLI::App& app, RunOptions& o) {
       ->check(CLI::IsMember({"auto", "gpu", "cpu"}));
   cmd->add_option("--samples", o.samples, "Number of samples (default: the campaign's)")
       ->check(CLI::Range(1LL, 10'000'000'000LL));
-  cmd->add_option("--seed", o.seed, "Random seed (default: the campaign's)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", o.seed,
+                  "Random seed, 0 to 18446744073709551615 (default: the campaign's)");
   cmd->add_option("--out", o.out, "Results file (default: <campaign name>-results.h5)");
   cmd->add_option("--threads", o.threads, "CPU threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
@@ -97,7 +116,7 @@ int run_run_command(const RunOptions& o) {
         "--samples: not used with a basin campaign (one sample per pixel of basin.resolution)");
   }
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
-  request.seed = o.seed >= 0 ? static_cast<unsigned long long>(o.seed) : settings.campaign.seed;
+  request.seed = o.seed.empty() ? settings.campaign.seed : parse_seed("--seed", o.seed);
   request.threads = o.threads;
   request.texture_mode =
       o.texture == "hardware-linear" ? TextureMode::kHardwareLinear : TextureMode::kPrecise;
@@ -107,7 +126,10 @@ int run_run_command(const RunOptions& o) {
   settings.campaign.seed = request.seed;
   const std::string output = o.out.empty() ? settings.campaign.name + "-results.h5" : o.out;
 
-  require_writable(output);
+  check_hdf5_output("--out", output, settings);
+  require_memory(fmt::format("--samples {}", request.samples),
+                 static_cast<double>(request.samples) * kBytesPerSample);
+  refuse_report_over_inputs(settings, output, !o.no_report);
   ProgressReporter reporter(request.samples, o.quiet || o.json);
   const CampaignRun run =
       run_campaign(settings, request, [&](long long done) { reporter.update(done); });

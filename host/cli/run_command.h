@@ -9,7 +9,7 @@ struct RunOptions {
   std::string campaign_path;  // empty: the built-in default campaign
   std::string backend;        // empty: the campaign's
   long long samples = 0;      // 0: the campaign's
-  long long seed = -1;        // < 0: the campaign's
+  std::string seed;           // empty: the campaign's; else parse_seed
   std::string out;
   int threads = 0;
   std::string texture = "precise";

@@ -174,7 +174,8 @@ void add_zvc_command(CLI::App& app, ZvcOptions& o) {
   cmd->add_option("--charge", o.charge, "Spacecraft charge Q, C (Q/M = Q / spacecraft.mass)");
   cmd->add_option("--qm", o.qm, "Charge-to-mass ratio Q/M, C/kg");
   cmd->add_option("--plane", o.plane, "xy (z = offset), xz (y = offset) or yz (x = offset)");
-  cmd->add_option("--offset", o.offset_m, "The third RIC coordinate of the plane, m (default 0)");
+  cmd->add_option("--offset", o.offset_m, "The third RIC coordinate of the plane, m (default 0)")
+      ->check(finite_number_check());
   cmd->add_option("--extent", o.extent,
                   "X0,X1,Y0,Y1: RIC metres along the plane's two axes (default: the field "
                   "domain, or +-300 m without a gridded field)");
@@ -204,6 +205,8 @@ int run_zvc_command(const ZvcOptions& o) {
     map_settings.extent_m = parse_extent(o.extent);
 
   const CampaignSettings settings = load_campaign_file(o.campaign_path);
+  if (!o.out.empty())
+    check_hdf5_output("--out", o.out, settings);
   const double qm = charge_to_mass_of(o, settings);
   const AnalysisModel model = make_analysis_model(settings);
   if (!extent_given)

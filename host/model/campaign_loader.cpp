@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -15,6 +14,7 @@
 #include "host/base/errors.h"
 #include "host/model/campaign_choices.h"
 #include "host/model/dispersion_parser.h"
+#include "host/model/dispersion_plan_factory.h"
 #include "host/model/toml_reader.h"
 
 namespace eglider {
@@ -168,7 +168,10 @@ CampaignSection parse_campaign(const TomlTableReader& r) {
   r.check(c.samples >= 1 && c.samples <= kMaxSamples, "samples", static_cast<double>(c.samples),
           fmt::format("must be an integer from 1 to {}", kMaxSamples));
   const long long seed = r.integer("seed").value_or(1);
-  r.check(seed >= 0, "seed", static_cast<double>(seed), "must be an integer >= 0");
+  // TOML integers are signed 64-bit; the command line's --seed reaches the rest of the range.
+  r.check(seed >= 0, "seed", static_cast<double>(seed),
+          "must be an integer from 0 to 9223372036854775807 (larger seeds, up to "
+          "18446744073709551615, through --seed)");
   c.seed = static_cast<unsigned long long>(seed);
   c.backend = read_choice(r, "backend", kBackendChoices, BackendChoice::kAuto);
   return c;
@@ -339,7 +342,7 @@ void parse_synthetic_grid(const TomlTableReader& r, FieldSection& f) {
   if (!values || values->size() != 6)
     r.fail("grid_extent", "expected an array of 6 numbers [x0, x1, y0, y1, z0, z1] in m");
   for (std::size_t i = 0; i < 6; ++i) {
-    const std::optional<double> v = (*values)[i].value<double>();
+    const std::optional<double> v = exact_number((*values)[i]);
     if (!v || !std::isfinite(*v))
       r.fail("grid_extent", "expected 6 finite numbers, in m");
     f.grid_extent_m[i] = *v;
@@ -449,10 +452,11 @@ std::array<double, 2> read_pair(const TomlTableReader& r, std::string_view key, 
     r.fail(key, fmt::format("expected an array of 2 {}", requirement));
   std::array<double, 2> out{};
   for (std::size_t i = 0; i < 2; ++i) {
-    const std::optional<double> v = (*values)[i].value<double>();
+    const std::optional<double> v = exact_number((*values)[i]);
     const bool integral = !integers || (*values)[i].is_integer();
+    // fail() adds the value it got.
     if (!v || !integral || !ok(*v))
-      r.fail(key, fmt::format("expected 2 {} (got {})", requirement, toml_value_text(*node)));
+      r.fail(key, fmt::format("expected 2 {}", requirement));
     out[i] = *v;
   }
   return out;
@@ -504,9 +508,29 @@ CampaignSettings load_campaign_file(const std::string& path) {
   if (!file) {
     throw InputError(fmt::format("cannot open campaign file '{}': {}", path, std::strerror(errno)));
   }
-  std::ostringstream text;
-  text << file.rdbuf();
-  return parse_campaign_toml(text.str(), path);
+  // Read at most one byte past the limit: a device or pipe (/dev/zero) has no size to check
+  // first and would otherwise be read until memory runs out.
+  std::string text(kMaxCampaignFileBytes + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > kMaxCampaignFileBytes) {
+    throw InputError(fmt::format(
+        "campaign file '{}': larger than the limit of {} bytes (1 MiB); a campaign is a few "
+        "kilobytes of TOML",
+        path, kMaxCampaignFileBytes));
+  }
+  CampaignSettings settings = parse_campaign_toml(text, path);
+  check_campaign_can_run(settings);  // what run would refuse, every command refuses
+  return settings;
+}
+
+std::vector<InputFile> campaign_input_files(const CampaignSettings& settings) {
+  std::vector<InputFile> inputs;
+  if (settings.source_path != kDefaultCampaignName)
+    inputs.push_back({"campaign file", settings.source_path});
+  if (settings.field.source == FieldSourceChoice::kFile)
+    inputs.push_back({"field file", settings.field.file});
+  return inputs;
 }
 
 CampaignSettings parse_campaign_toml(std::string_view text, const std::string& source_name) {

@@ -70,7 +70,10 @@ std::vector<double> read_components(const TomlTableReader& r, std::string_view k
   const std::size_t dimension = static_cast<std::size_t>(target.dimension);
   std::vector<double> values;
   if (node.is_number()) {
-    values = {node.value<double>().value()};
+    const std::optional<double> exact = exact_number(node);
+    if (!exact)
+      r.fail(key, kInexactIntegerDetail);
+    values = {*exact};
   } else if (auto numbers = array_numbers(node)) {
     values = *numbers;
   } else {
@@ -140,7 +143,10 @@ std::vector<double> read_values(const TomlTableReader& r, const DispersionTarget
     if (target.dimension == 1) {
       if (!entry.is_number())
         r.fail("values", shape);
-      values.push_back(entry.value<double>().value());
+      const std::optional<double> exact = exact_number(entry);
+      if (!exact)
+        r.fail("values", kInexactIntegerDetail);
+      values.push_back(*exact);
     } else {
       const auto vector = array_numbers(entry);
       if (!vector || vector->size() != 3)

@@ -1,5 +1,7 @@
 #include "host/model/dispersion_plan_factory.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -211,6 +213,54 @@ DispersionPlan make_dispersion_plan(const CampaignSettings& settings, long long 
   if (settings.basin)  // the loader refuses dispersions in a basin campaign
     plan.entries[plan.entry_count++] = basin_position_entry(make_basin_grid(*settings.basin));
   return plan;
+}
+
+namespace {
+
+bool must_be_positive(DispersionTargetId target) {
+  return target == DispersionTargetId::kMass || target == DispersionTargetId::kRadius ||
+         target == DispersionTargetId::kSemiMajorAxisAu;
+}
+
+// The smallest value the entry can draw: -infinity for a normal with sigma > 0.
+double lowest_draw(const DispersionEntry& entry, const DispersionPlan& plan) {
+  switch (entry.kind) {
+    case DistributionKind::kNormal:
+      return entry.sigma[0] > 0.0 ? -std::numeric_limits<double>::infinity() : entry.mean[0];
+    case DistributionKind::kUniform:
+    case DistributionKind::kTruncatedNormal:
+      return entry.low[0];
+    case DistributionKind::kList: {
+      double lowest = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < entry.list_count; ++k)
+        lowest = std::min(lowest, plan.list_values[entry.list_offset + k]);
+      return lowest;
+    }
+    case DistributionKind::kLognormal:
+    case DistributionKind::kPlaneGrid:
+      break;
+  }
+  return std::numeric_limits<double>::infinity();  // lognormal draws are > 0
+}
+
+}  // namespace
+
+void check_campaign_can_run(const CampaignSettings& settings) {
+  const DispersionPlan plan =
+      make_dispersion_plan(settings, settings.campaign.samples, settings.campaign.seed);
+  for (std::size_t i = 0; i < settings.dispersions.size(); ++i) {
+    const DispersionEntry& entry = plan.entries[i];
+    if (!must_be_positive(entry.target) || lowest_draw(entry, plan) > 0.0)
+      continue;
+    const std::string target = dispersion_target_name(entry.target);
+    const std::string how =
+        entry.kind == DistributionKind::kNormal
+            ? "a normal distribution reaches every value, so it can draw " + target +
+                  " <= 0; use lognormal, or truncated_normal with low > 0"
+            : fmt::format("it can draw {} = {} (must be > 0)", target, lowest_draw(entry, plan));
+    throw_campaign_error(settings.source_path, settings.dispersions[i].line,
+                         fmt::format("dispersion[{}]", i + 1), how);
+  }
 }
 
 std::string dispersion_target_name(DispersionTargetId target) {

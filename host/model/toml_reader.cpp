@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -82,15 +83,28 @@ std::string toml_value_text(const toml::node& node) {
   return text;
 }
 
+std::optional<double> exact_number(const toml::node& node) {
+  constexpr std::int64_t kLargestExactInteger = std::int64_t{1} << 53;
+  if (const auto* f = node.as_floating_point())
+    return f->get();
+  if (const auto* i = node.as_integer()) {
+    const std::int64_t value = i->get();
+    if (value >= -kLargestExactInteger && value <= kLargestExactInteger)
+      return static_cast<double>(value);
+  }
+  return std::nullopt;
+}
+
 std::optional<std::vector<double>> array_numbers(const toml::node& node) {
   const auto* array = node.as_array();
   if (array == nullptr)
     return std::nullopt;
   std::vector<double> numbers;
   for (const auto& element : *array) {
-    if (!element.is_number())
+    const std::optional<double> number = exact_number(element);
+    if (!number)
       return std::nullopt;
-    numbers.push_back(element.value<double>().value());
+    numbers.push_back(*number);
   }
   return numbers;
 }
@@ -173,7 +187,10 @@ std::optional<double> TomlTableReader::number(std::string_view key) const {
     return std::nullopt;
   if (!value->is_number())
     fail(key, "expected a number");
-  const double number = value->value<double>().value();
+  const std::optional<double> exact = exact_number(*value);
+  if (!exact)
+    fail(key, kInexactIntegerDetail);
+  const double number = *exact;
   if (!std::isfinite(number))
     fail(key, "must be a finite number");
   return number;

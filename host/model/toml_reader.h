@@ -22,6 +22,14 @@ std::string toml_value_text(const toml::node& node);
 std::string number_text(double value);
 int source_line(const toml::node& node);
 // The elements of an array that holds only numbers (integers widened); nullopt for anything else.
+// A TOML number as a double: a float as it is, an integer only where a double holds it exactly
+// (|i| <= 2^53). Nothing for anything else: not a number, or an integer such as
+// 9007199254740993 that a double would silently turn into another value.
+std::optional<double> exact_number(const toml::node& node);
+// What to say about an integer exact_number refuses.
+inline constexpr const char* kInexactIntegerDetail =
+    "an integer beyond +-2^53 (9007199254740992) has no exact floating-point value; write it as "
+    "a float, e.g. 9.007e15";
 std::optional<std::vector<double>> array_numbers(const toml::node& node);
 bool all_finite(const std::vector<double>& numbers);
 

@@ -169,7 +169,9 @@ TEST_CASE("out-of-range values", "[campaign]") {
       {with_appended("[campaign]\nsamples = 0\n"),
        "bad.toml:15: campaign.samples: must be an integer from 1 to 10000000000 (got 0)"},
       {with_appended("[campaign]\nseed = -1\n"),
-       "bad.toml:15: campaign.seed: must be an integer >= 0 (got -1)"},
+       // The range says what is valid: TOML integers stop at 2^63 - 1, --seed goes on.
+       "bad.toml:15: campaign.seed: must be an integer from 0 to 9223372036854775807 (larger "
+       "seeds, up to 18446744073709551615, through --seed) (got -1)"},
       {with_appended("[sun]\nflux_1au = -1\n"),
        "bad.toml:15: sun.flux_1au: must be >= 0 W/m^2 (got -1)"},
       {with_line(7, "c_abs = 1.5"),

@@ -109,7 +109,16 @@ struct RawFile {
   }
 };
 
-enum class Defect { kNone, kWrongUnits, kNonUniformSpacing, kMissingPhi, kNaN, kHugeAxis, kShape };
+enum class Defect {
+  kNone,
+  kWrongUnits,
+  kNonUniformSpacing,
+  kMissingPhi,
+  kNaN,
+  kHugeAxis,
+  kShape,
+  kNaNBodyCenter
+};
 
 std::string write_raw(const std::string& name, Defect defect) {
   const std::string path = temp_path(name);
@@ -122,7 +131,10 @@ std::string write_raw(const std::string& name, Defect defect) {
   f.string_attribute("model_parameters", "{}");
   f.string_attribute("plasma_parameters", "{}");
   f.string_attribute("symmetry", "none");
-  f.double_attribute("body_center_grid_m", {1.0, 1.0, 1.0});
+  if (defect == Defect::kNaNBodyCenter)
+    f.double_attribute("body_center_grid_m", {std::nan(""), 0.0, 0.0});
+  else
+    f.double_attribute("body_center_grid_m", {1.0, 1.0, 1.0});
   std::vector<double> x = {0.0, 1.0, 2.0};
   if (defect == Defect::kNonUniformSpacing)
     x = {0.0, 1.0, 2.5};
@@ -168,6 +180,8 @@ TEST_CASE("Malformed native files are refused with the file and the reason", "[f
       {Defect::kNaN, "non-finite E_x at node (1, 0, 1)"},
       {Defect::kHugeAxis, "refusing to allocate"},
       {Defect::kShape, "dataset 'E_z' is not [nz, ny, nx]"},
+      // A NaN placement used to load as a field that lies nowhere (a silent zero field).
+      {Defect::kNaNBodyCenter, "body_center_grid_m must be three finite numbers in m"},
   };
   int index = 0;
   for (const auto& [defect, phrase] : cases) {

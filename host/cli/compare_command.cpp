@@ -10,6 +10,7 @@
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/memory_limit.h"
 #include "host/base/output_header.h"
 #include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
@@ -80,6 +81,10 @@ int run_compare_command(const CompareOptions& o) {
     check_hdf5_output("--out", o.out, settings);
   RunRequest request;
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
+  // Two runs of the samples (CPU and GPU) are held at once, each as eglider run holds one.
+  require_memory(fmt::format("--samples {}", request.samples),
+                 2.0 * static_cast<double>(request.samples) * 2.0 *
+                     (sizeof(SampleResult) + sizeof(SampleDraws)));
   request.seed = settings.campaign.seed;
   request.texture_mode =
       o.texture == "hardware-linear" ? TextureMode::kHardwareLinear : TextureMode::kPrecise;

@@ -155,3 +155,6 @@ eglider_cli_case(field_nodes_beyond_memory CODE 2
                  NO_FILE ${HARD_OUT}/big_field.h5)
 eglider_cli_case(validate_dev_zero CODE 2 ARGS validate /dev/zero
                  STDERR "campaign file '/dev/zero': larger than the limit of 1048576 bytes")
+eglider_cli_case(compare_beyond_memory CODE 2
+                 ARGS compare ${EGLIDER_CLI_DATA}/minimal.toml --samples 100000 --max-memory 1M
+                 STDERR "--samples 100000 needs [0-9]+ bytes .*memory limit of 1048576 bytes")

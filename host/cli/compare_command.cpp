@@ -10,9 +10,11 @@
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/memory_limit.h"
 #include "host/base/output_header.h"
 #include "host/base/shell_quote.h"
 #include "host/cli/cli.h"
+#include "host/cli/option_values.h"
 #include "host/engine/backend_comparison.h"
 #include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
@@ -77,9 +79,13 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
 int run_compare_command(const CompareOptions& o) {
   const CampaignSettings settings = load_campaign_or_default(o.campaign_path);
   if (!o.out.empty())
-    require_writable(o.out);
+    check_hdf5_output("--out", o.out, settings);
   RunRequest request;
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
+  // Two runs of the samples (CPU and GPU) are held at once, each as eglider run holds one.
+  require_memory(fmt::format("--samples {}", request.samples),
+                 2.0 * static_cast<double>(request.samples) * 2.0 *
+                     (sizeof(SampleResult) + sizeof(SampleDraws)));
   request.seed = settings.campaign.seed;
   request.texture_mode =
       find_choice(kTextureModeChoices, o.texture).value_or(TextureMode::kPrecise);

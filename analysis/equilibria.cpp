@@ -47,8 +47,7 @@ class Search {
         field_(field),
         settings_(settings) {
     const auto& b = settings.region_m;
-    const double spacing =
-        std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4]}) / std::max(1, settings.seeds_per_axis);
+    const double spacing = seed_spacing_m(b, settings.seeds_per_axis);
     step_cap_m_ = spacing;
   }
 
@@ -270,6 +269,18 @@ std::vector<Equilibrium> search_field(const AnalysisModel& model, const Field& f
 }
 
 }  // namespace
+
+double seed_spacing_m(const std::array<double, 6>& b, int seeds_per_axis) {
+  return std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4]}) / std::max(1, seeds_per_axis);
+}
+
+int seeds_per_axis_for(const std::array<double, 6>& region_m,
+                       const std::array<double, 6>& reference_m, int reference_seeds) {
+  const double wanted =
+      std::ceil(seed_spacing_m(region_m, 1) / seed_spacing_m(reference_m, reference_seeds) - 1e-9);
+  return static_cast<int>(
+      std::clamp(wanted, static_cast<double>(reference_seeds), double(kMaxSeedsPerAxis)));
+}
 
 std::vector<Equilibrium> find_equilibria(const AnalysisModel& model, double charge_to_mass_C_kg,
                                          const EquilibriumSearchSettings& settings) {

@@ -37,6 +37,18 @@ struct Equilibrium {
 };
 
 // Sorted by x, then y, then z. Deterministic for any thread count.
+// A region wider than the one the lattice density was chosen for gets proportionally more seeds
+// per axis, up to this many (64^3 = 262144 Newton searches, a few seconds on one core).
+constexpr int kMaxSeedsPerAxis = 64;
+
+// The lattice's seed spacing (m): the region's longest side over the seeds per axis.
+double seed_spacing_m(const std::array<double, 6>& region_m, int seeds_per_axis);
+
+// Seeds per axis that keep `region_m`'s lattice as fine as `reference_m`'s with
+// `reference_seeds` per axis, at most kMaxSeedsPerAxis and never fewer than reference_seeds.
+int seeds_per_axis_for(const std::array<double, 6>& region_m,
+                       const std::array<double, 6>& reference_m, int reference_seeds);
+
 std::vector<Equilibrium> find_equilibria(const AnalysisModel& model, double charge_to_mass_C_kg,
                                          const EquilibriumSearchSettings& settings);
 // The equilibria of each ratio in turn, in the order given (then sorted as above within each).

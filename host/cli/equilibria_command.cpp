@@ -115,7 +115,20 @@ int run_equilibria_command(const EquilibriaOptions& o) {
     check_hdf5_output("--out", o.out, settings);
   EquilibriaReport report{settings, make_analysis_model(settings), {}, qm, {}};
   EquilibriumSearchSettings search;
-  search.region_m = region ? *region : default_analysis_region_m(report.model);
+  const std::array<double, 6> default_region_m = default_analysis_region_m(report.model);
+  search.region_m = region ? *region : default_region_m;
+  search.seeds_per_axis =
+      seeds_per_axis_for(search.region_m, default_region_m, search.seeds_per_axis);
+  const double spacing_m = seed_spacing_m(search.region_m, search.seeds_per_axis);
+  const double default_spacing_m =
+      seed_spacing_m(default_region_m, EquilibriumSearchSettings{}.seeds_per_axis);
+  if (spacing_m > default_spacing_m * (1.0 + 1e-9)) {
+    std::cerr << fmt::format(
+        "eglider: warning: --region: {} seeds per axis lie {:.4g} m apart, coarser than the "
+        "default region's {:.4g} m: equilibria closer together than that may be missed; narrow "
+        "the region\n",
+        search.seeds_per_axis, spacing_m, default_spacing_m);
+  }
   report.region_m = search.region_m;
   report.equilibria = find_equilibria(report.model, qm, search);
   if (!o.out.empty())

@@ -239,3 +239,13 @@ TEST_CASE("The thread count does not change the result", "[equilibria]") {
 
 }  // namespace
 }  // namespace eglider
+
+TEST_CASE("A wider search region gets proportionally more seeds, up to the cap", "[equilibria]") {
+  const std::array<double, 6> reference{-300, 300, -300, 300, -300, 300};  // 600 m: 25 m apart
+  CHECK(eglider::seeds_per_axis_for(reference, reference, 24) == 24);
+  CHECK(eglider::seeds_per_axis_for({-600, 600, -10, 10, -10, 10}, reference, 24) == 48);
+  CHECK(eglider::seeds_per_axis_for({-10, 10, -10, 10, -10, 10}, reference, 24) == 24);
+  CHECK(eglider::seeds_per_axis_for({-1e5, 1e5, -10, 10, -10, 10}, reference, 24) ==
+        eglider::kMaxSeedsPerAxis);
+  CHECK(eglider::seed_spacing_m({-600, 600, -10, 10, -10, 10}, 48) == Approx(25.0).epsilon(1e-15));
+}

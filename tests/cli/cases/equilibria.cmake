@@ -42,3 +42,12 @@ eglider_cli_case(equilibria_eccentric CODE 2
 eglider_cli_case(equilibria_unwritable_out CODE 2
                  ARGS equilibria campaigns/reference.toml --qm 0 --out /nonexistent-dir/e.h5
                  STDERR "/nonexistent-dir/e.h5")
+# A region wider than the default gets proportionally more seeds (2x wider: 48 per axis, no
+# warning); past 64 per axis the lattice thins out and the command says so.
+eglider_cli_case(equilibria_wide_region_scaled CODE 0
+                 ARGS equilibria campaigns/reference.toml --qm 0 --region -600,600,-600,600,-600,600
+                 STDOUT "177\\.45254[0-9] +0\\.000000 +0\\.000000")
+eglider_cli_case(equilibria_very_wide_region_warns CODE 0
+                 ARGS equilibria campaigns/reference.toml --qm 0
+                      --region -60000,60000,-600,600,-600,600
+                 STDERR "warning: --region: 64 seeds per axis lie 1875 m apart, coarser than the default region's 25 m")

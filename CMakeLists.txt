@@ -34,6 +34,7 @@ if(NOT EGLIDER_CUDA STREQUAL "OFF")
   endif()
 endif()
 message(STATUS "eglider: CUDA backend ${EGLIDER_WITH_CUDA}")
+include(tests/fuzz/fuzz_flags.cmake)  # EGLIDER_FUZZ: sanitizer flags for every target
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C HL)

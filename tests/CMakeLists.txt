@@ -1,3 +1,8 @@
+# A fuzz build (EGLIDER_FUZZ, clang with sanitizers) builds and tests only the fuzz targets.
+if(EGLIDER_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 include(Catch)
 
 # Code the tests share: tests/support/ (campaign TOML fixtures; temp_dir.h is header-only).
@@ -57,6 +62,7 @@ endif()
 add_subdirectory(cli)
 add_subdirectory(layers)
 add_subdirectory(browser)
+add_subdirectory(fuzz)
 if(EGLIDER_WITH_CUDA)
   add_subdirectory(gpu)
 endif()

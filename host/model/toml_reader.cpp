@@ -118,7 +118,9 @@ void TomlTableReader::reject_unknown_keys(std::string_view noun) const {
   if (table_ == nullptr)
     return;
   const toml::key* first_unknown = nullptr;
-  for (const auto& [key, value] : *table_) {
+  for (const auto& entry : *table_) {
+    // A named reference, not a structured binding: clang before 16 cannot capture bindings.
+    const toml::key& key = entry.first;
     const bool known = std::any_of(keys_.begin(), keys_.end(),
                                    [&](const KeySpec& spec) { return spec.name == key.str(); });
     if (!known && (first_unknown == nullptr ||

@@ -53,6 +53,8 @@ export ASAN_OPTIONS="allocator_may_return_null=1"
 
 run_target() {
   local t=$1
+  # The counts printed are this run's: earlier reproducers of the target are removed.
+  rm -rf "$fuzz/artefacts/$t"
   mkdir -p "$fuzz/corpus/$t" "$fuzz/artefacts/$t" "$fuzz/logs"
   local status=0 start
   start=$(date +%s)

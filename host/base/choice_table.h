@@ -39,10 +39,8 @@ std::string_view choice_name(const ChoiceTable<Enum, N>& table, Enum value) {
 // The spellings as strings, for CLI11's IsMember check of an option.
 template <class Enum, std::size_t N>
 std::vector<std::string> choice_list_strings(const ChoiceTable<Enum, N>& table) {
-  std::vector<std::string> names;
-  for (const auto& choice : table)
-    names.emplace_back(choice.name);
-  return names;
+  const std::vector<std::string_view> names = choice_names(table);
+  return {names.begin(), names.end()};
 }
 
 // The enum value spelled `name`, or nothing.

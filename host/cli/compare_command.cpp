@@ -84,8 +84,7 @@ int run_compare_command(const CompareOptions& o) {
   request.samples = o.samples > 0 ? o.samples : settings.campaign.samples;
   // Two runs of the samples (CPU and GPU) are held at once, each as eglider run holds one.
   require_memory(fmt::format("--samples {}", request.samples),
-                 2.0 * static_cast<double>(request.samples) * 2.0 *
-                     (sizeof(SampleResult) + sizeof(SampleDraws)));
+                 2.0 * campaign_run_host_bytes(request.samples));
   request.seed = settings.campaign.seed;
   request.texture_mode =
       find_choice(kTextureModeChoices, o.texture).value_or(TextureMode::kPrecise);
@@ -94,9 +93,8 @@ int run_compare_command(const CompareOptions& o) {
   if (!o.out.empty()) {
     const CampaignRun& gpu = comparison.gpu;
     write_via_partial(o.out, [&](const std::string& partial) {
-      write_results_file(partial, settings, gpu.field.data.get(), gpu.outputs, gpu.summary,
-                         gpu.info);
-      const h5::Handle file = h5::open_file_update(partial);
+      const h5::Handle file = create_results_file(partial, settings, gpu.field.data.get(),
+                                                  gpu.outputs, gpu.summary, gpu.info);
       record_command_line(file, o.command_line);
       write_comparison_group(file, r);
     });

@@ -75,10 +75,6 @@ void refuse_report_over_inputs(const CampaignSettings& settings, const std::stri
   refuse_output_over_inputs("the report of --out", report_json_path(html), inputs);
 }
 
-// Results are held in memory until the file is written: each sample's result and draws, and the
-// same again while the columns are copied out for HDF5 (about 380 bytes a sample in all).
-constexpr double kBytesPerSample = 2.0 * (sizeof(SampleResult) + sizeof(SampleDraws));
-
 }  // namespace
 
 void add_run_command(CLI::App& app, RunOptions& o) {
@@ -129,7 +125,7 @@ int run_run_command(const RunOptions& o) {
 
   check_hdf5_output("--out", output, settings);
   require_memory(fmt::format("--samples {}", request.samples),
-                 static_cast<double>(request.samples) * kBytesPerSample);
+                 campaign_run_host_bytes(request.samples));
   refuse_report_over_inputs(settings, output, !o.no_report);
   ProgressReporter reporter(request.samples, o.quiet || o.json);
   const CampaignRun run =
@@ -139,9 +135,9 @@ int run_run_command(const RunOptions& o) {
       settings.basin ? std::optional<BasinMap>(make_basin_map(settings, run.field, run.outputs))
                      : std::nullopt;
   write_via_partial(output, [&](const std::string& partial) {
-    write_results_file(partial, settings, run.field.data.get(), run.outputs, run.summary, run.info,
-                       run.trajectories);
-    const h5::Handle file = h5::open_file_update(partial);
+    const h5::Handle file =
+        create_results_file(partial, settings, run.field.data.get(), run.outputs, run.summary,
+                            run.info, run.trajectories);
     record_command_line(file, o.command_line);
     if (basin)
       write_basin_group(file, *basin);

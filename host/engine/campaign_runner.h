@@ -45,6 +45,12 @@ struct CampaignRun {
   std::vector<SampleTrajectory> trajectories;
 };
 
+// Host memory one run holds for `samples`: every sample's result and draws until the results
+// file is written, and the same again while its columns are copied out for HDF5.
+constexpr double campaign_run_host_bytes(long long samples) {
+  return 2.0 * static_cast<double>(samples) * (sizeof(SampleResult) + sizeof(SampleDraws));
+}
+
 // Throws InputError when the GPU backend is asked for and is not available.
 CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& request,
                          const ProgressCallback& progress);

@@ -102,9 +102,12 @@ void write_trajectories(hid_t file, const std::vector<SampleTrajectory>& traject
   }
 }
 
-void write_file(const std::string& path, const CampaignSettings& settings, const FieldData* field,
-                const SampleOutputs& o, const OutcomeSummary& summary, const RunInfo& run,
-                const std::vector<SampleTrajectory>& trajectories) {
+}  // namespace
+
+h5::Handle create_results_file(const std::string& path, const CampaignSettings& settings,
+                               const FieldData* field, const SampleOutputs& o,
+                               const OutcomeSummary& summary, const RunInfo& run,
+                               const std::vector<SampleTrajectory>& trajectories) {
   h5::Handle file = h5::create_file(path);
   write_output_header(file, kResultsFormat, kResultsFormatVersion);
   h5::write_string_attribute(file, "seed", std::to_string(run.seed));
@@ -159,16 +162,15 @@ void write_file(const std::string& path, const CampaignSettings& settings, const
                                     {summary.hold_probability.low, summary.hold_probability.high});
   h5::write_double_attribute(summary_group, "runtime_s", run.runtime_s);
   write_trajectories(file, trajectories);
+  return file;
 }
-
-}  // namespace
 
 void write_results_file(const std::string& path, const CampaignSettings& settings,
                         const FieldData* field, const SampleOutputs& outputs,
                         const OutcomeSummary& summary, const RunInfo& run,
                         const std::vector<SampleTrajectory>& trajectories) {
   write_via_partial(path, [&](const std::string& partial) {
-    write_file(partial, settings, field, outputs, summary, run, trajectories);
+    create_results_file(partial, settings, field, outputs, summary, run, trajectories);
   });
 }
 

@@ -426,6 +426,23 @@ void product_call(Context& c, const std::string& workload, const std::string& va
   emit(c, j);
 }
 
+// W1's right-hand side as plain numbers, for peers outside C++ (bench/peers/jax_ensemble.py):
+// CW frame, point-mass gravity, cannonball SRP at the CW distance (constant), Q/M E uniform.
+json peer_problem(const DynamicsModel& model, const UniformField& uniform) {
+  const Vec3 srp =
+      srp_acceleration(model.srp, Vec3{1.0, 0.0, 0.0}, sun_distance_m(model.frame, 0.0));
+  const Vec3 p0 = hover_point_m();
+  return {{"frame", "cw"},
+          {"mean_motion_rad_s", model.frame.orbit.mean_motion_rad_s},
+          {"mu_m3_s2", model.gravity.mu_m3_s2},
+          {"srp_acceleration_m_s2", {srp.x, srp.y, srp.z}},
+          {"charge_to_mass_C_kg", model.charge_to_mass_C_kg},
+          {"e_field_V_m", {uniform.e_field_V_m.x, uniform.e_field_V_m.y, uniform.e_field_V_m.z}},
+          {"initial_position_mean_m", {p0.x, p0.y, p0.z}},
+          {"initial_position_sigma_m", 0.5},
+          {"initial_velocity_sigma_m_s", 1e-4}};
+}
+
 void run_w1(Context& c) {
   const UniformField uniform = balanced_uniform_field(c.model);
   const BenchField field(uniform);
@@ -437,11 +454,19 @@ void run_w1(Context& c) {
   v.flops_per_trial = kFlopsRk4Uniform;
   v.extra["uniform_field_V_m"] = {uniform.e_field_V_m.x, uniform.e_field_V_m.y,
                                   uniform.e_field_V_m.z};
+  v.extra["peer_problem"] = peer_problem(c.model, uniform);
   v.variant = "uniform/clustered";
   const long long steps = sweep_gpu(c, v);
   product_call(c, "W1", v.variant, &uniform, nullptr, v.dt, steps);
   v.variant = "uniform/clustered/rk4-only";
   v.rk4_only = true;
+  sweep_gpu(c, v);
+  // The adaptive twin of W1, for the diffrax peer: the campaign's dopri5 settings (one day,
+  // rtol 1e-9, atol 1e-12, max step 600 s) over the same right-hand side.
+  v.variant = "uniform/clustered/dopri5";
+  v.rk4_only = false;
+  v.integrator = IntegratorKind::kDopri5;
+  v.flops_per_trial = 0.0;
   sweep_gpu(c, v);
 }
 
@@ -464,8 +489,8 @@ void run_w2(Context& c) {
         c.big->nodes.size() * 8e-6, c.big->node_count() * 16e-6);
     grids.push_back({"big", c.big});
   }
-  const FieldPath paths[3] = {FieldPath::kHardwareLinear, FieldPath::kPrecise,
-                              FieldPath::kGlobalFp64};
+  const FieldPath paths[4] = {FieldPath::kHardwareLinear, FieldPath::kPrecise,
+                              FieldPath::kGlobalFp64, FieldPath::kCellCached};
   for (const GridCase& g : grids) {
     const GridField host = g.data->view();
     const Box box = domain_box_ric(g.data->geometry);
@@ -554,23 +579,28 @@ void run_w3(Context& c) {
     sorted_qm[i] = divergent_qm[order[i]];
     sorted_states[i] = c.clustered[order[i]];
   }
-  GpuVariant v;
-  v.workload = "W3";
-  v.field = &field;
-  v.integrator = IntegratorKind::kDopri5;
-  v.boundary_terminal = true;  // the default campaign's outside = "error"
-  v.flops_per_trial = kFlopsDopri5TrialTrilinear;
-  v.variant = "precise/study/hover";
-  v.states = &c.clustered;
-  v.qm = &hover_qm;
-  sweep_gpu(c, v);
-  v.variant = "precise/study/divergent";
-  v.qm = &divergent_qm;
-  sweep_gpu(c, v);
-  v.variant = "precise/study/divergent-sorted";
-  v.states = &sorted_states;
-  v.qm = &sorted_qm;
-  sweep_gpu(c, v);
+  // The precise texture and the product's cell-cached path over the same samples.
+  const BenchField cached(host, FieldPath::kCellCached);
+  for (const BenchField* f : {&field, &cached}) {
+    const std::string path = field_path_name(f->path());
+    GpuVariant v;
+    v.workload = "W3";
+    v.field = f;
+    v.integrator = IntegratorKind::kDopri5;
+    v.boundary_terminal = true;  // the default campaign's outside = "error"
+    v.flops_per_trial = kFlopsDopri5TrialTrilinear;
+    v.variant = path + "/study/hover";
+    v.states = &c.clustered;
+    v.qm = &hover_qm;
+    sweep_gpu(c, v);
+    v.variant = path + "/study/divergent";
+    v.qm = &divergent_qm;
+    sweep_gpu(c, v);
+    v.variant = path + "/study/divergent-sorted";
+    v.states = &sorted_states;
+    v.qm = &sorted_qm;
+    sweep_gpu(c, v);
+  }
 }
 
 void run_w4(Context& c) {
@@ -594,6 +624,46 @@ void run_w4(Context& c) {
 
 // ---------------------------------------------------------------------------------------------
 // Product engines (GPU and CPU) on an RK4 version of the default campaign.
+
+// The default campaign itself (dopri5, one simulated day, the cell-cached study field) through
+// GpuEngine at each register budget: the kernel eglider run launches, in samples per second.
+void run_engine_budgets(Context& c) {
+  const long long n = max_size(c, 1LL << 20);
+  for (int min_blocks : {0, 3, 4}) {
+    const std::string variant =
+        fmt::format("engine/cell-cached/study/default-campaign/min-blocks-{}", min_blocks);
+    if (n == 0 || !variant_selected(c, variant))
+      continue;
+    EngineRunStats s;
+    try {
+      s = run_engine_gpu(c.campaign, n, c.o.warmup, c.o.repeats, GpuEngineTuning{min_blocks});
+    } catch (const std::exception& e) {
+      emit_skipped(c, "E1", variant, "eglider-engine-gpu", n, std::string("error: ") + e.what());
+      continue;
+    }
+    json j = record("E1", variant, "eglider-engine-gpu", n);
+    j["integrator"] = "dopri5";
+    j["duration_s"] = c.campaign.propagation.duration_s;
+    j["min_blocks_per_sm"] = min_blocks;
+    j["timing"] =
+        "wall clock around one GpuEngine::run_batch: draws, propagation, classification, outcome "
+        "counts, results and draws copied out";
+    const double t = median(s.times_s);
+    j["warmup"] = c.o.warmup;
+    j["repeats"] = s.times_s.size();
+    j["time_s"] = t;
+    j["times_s"] = s.times_s;
+    j["samples_per_s"] = t > 0 ? static_cast<double>(n) / t : 0.0;
+    json outcomes;
+    for (int k = 0; k < kSampleOutcomeCount; ++k)
+      if (s.outcomes[k])
+        outcomes[std::to_string(k)] = s.outcomes[k];
+    j["outcome_counts_by_code"] = outcomes;
+    emit(c, j);
+    std::cerr << fmt::format("  E1 {}: {:.3e} samples/s ({:.3f} s for N={})\n", variant,
+                             j["samples_per_s"].get<double>(), t, n);
+  }
+}
 
 void run_engine(Context& c) {
   CampaignSettings campaign = c.campaign;
@@ -633,6 +703,8 @@ void run_engine(Context& c) {
       emit(c, j);
     }
   }
+  if (c.have_device)
+    run_engine_budgets(c);
   const int threads = c.o.threads > 0 ? c.o.threads : c.cpu.logical_cpus;
   const long long n_probe = 256LL * threads;
   const EngineRunStats probe = run_engine_cpu(campaign, n_probe, threads, 1, 1);

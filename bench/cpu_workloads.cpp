@@ -120,11 +120,11 @@ CpuRunStats run_cpu_propagation(const DynamicsModel& model, const UniformField* 
 }
 
 EngineRunStats run_engine_gpu(const CampaignSettings& campaign, long long n, int warmup,
-                              int repeats) {
+                              int repeats, GpuEngineTuning tuning) {
   const EngineSettings engine = make_engine_settings(campaign);
   const CampaignField field = make_campaign_field(campaign);
   const DispersionPlan plan = make_dispersion_plan(campaign, n, campaign.campaign.seed);
-  GpuEngine gpu(engine, field.sampler, TextureMode::kPrecise, plan);
+  GpuEngine gpu(engine, field.sampler, TextureMode::kPrecise, plan, tuning);
   SampleOutputs outputs;
   outputs.resize(n);
   EngineRunStats stats;

@@ -11,6 +11,7 @@
 #include "kernels/engine/sample_result.h"
 #include "kernels/fields/analytic_fields.h"
 #include "kernels/fields/grid_field.h"
+#include "kernels/gpu/gpu_engine.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/propagate.h"
 
@@ -50,7 +51,7 @@ struct EngineRunStats {
   int threads = 0;
 };
 EngineRunStats run_engine_gpu(const CampaignSettings& campaign, long long n, int warmup,
-                              int repeats);
+                              int repeats, GpuEngineTuning tuning = {});
 EngineRunStats run_engine_cpu(const CampaignSettings& campaign, long long n, int threads,
                               int warmup, int repeats);
 

@@ -77,6 +77,8 @@ const char* field_path_name(FieldPath path) {
       return "precise";
     case FieldPath::kGlobalFp64:
       return "global-fp64";
+    case FieldPath::kCellCached:
+      return "cell-cached";
   }
   return "?";
 }
@@ -108,10 +110,11 @@ BenchField::BenchField(const GridField& host_grid, FieldPath path)
     impl_->device_grid = host_grid;
     impl_->device_grid.nodes = impl_->nodes.get();
     impl_->bytes = static_cast<long long>(values * sizeof(double));
-  } else if (path == FieldPath::kPrecise || path == FieldPath::kHardwareLinear) {
-    impl_->texture = std::make_unique<DeviceTexture>(host_grid, path == FieldPath::kPrecise
-                                                                    ? TextureMode::kPrecise
-                                                                    : TextureMode::kHardwareLinear);
+  } else if (path == FieldPath::kPrecise || path == FieldPath::kHardwareLinear ||
+             path == FieldPath::kCellCached) {
+    impl_->texture = std::make_unique<DeviceTexture>(host_grid, path == FieldPath::kHardwareLinear
+                                                                    ? TextureMode::kHardwareLinear
+                                                                    : TextureMode::kPrecise);
     impl_->bytes = nodes * static_cast<long long>(sizeof(float4));
   } else {
     throw std::invalid_argument("BenchField: a grid needs a gridded field path");
@@ -243,13 +246,17 @@ using KernelPtr = void (*)(TranslationalRhs<Field>, PropagationSettings, const T
 // propagation loop): per-sample Q/M and trajectories with the texture field only.
 template <class Field>
 KernelPtr<Field> pick_kernel(bool per_sample_qm, bool trajectory, bool rk4_only) {
-  if constexpr (std::is_same_v<Field, TextureField>) {
+  if constexpr (std::is_same_v<Field, TextureField> ||
+                std::is_same_v<Field, CellCachedTextureField>) {
     if (per_sample_qm && !trajectory && !rk4_only)
       return bench_propagate_kernel<Field, true, false, false>;
+  }
+  if constexpr (std::is_same_v<Field, TextureField>) {
     if (!per_sample_qm && trajectory && !rk4_only)
       return bench_propagate_kernel<Field, false, true, false>;
   }
-  if constexpr (!std::is_same_v<Field, GridField>) {
+  if constexpr (!std::is_same_v<Field, GridField> &&
+                !std::is_same_v<Field, CellCachedTextureField>) {
     if (!per_sample_qm && !trajectory && rk4_only)
       return bench_propagate_kernel<Field, false, false, true>;
   }
@@ -422,6 +429,9 @@ GpuRunStats run_gpu_propagation(const DynamicsModel& model, const BenchField& fi
     case FieldPath::kHardwareLinear:
       return run_with_field(f.texture->sampler(), model, settings, initial, n, per_sample_qm,
                             options, rk4_only);
+    case FieldPath::kCellCached:
+      return run_with_field(CellCachedTextureField{f.texture->sampler(), {}}, model, settings,
+                            initial, n, per_sample_qm, options, rk4_only);
   }
   throw std::invalid_argument("bench: unknown field path");
 }

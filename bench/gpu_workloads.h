@@ -40,6 +40,7 @@ enum class FieldPath : int {
   kHardwareLinear = 1,  // W2(a): TextureField, TextureMode::kHardwareLinear (one filtered fetch)
   kPrecise = 2,     // W2(b): TextureField, TextureMode::kPrecise (8 point fetches, FP64 weights)
   kGlobalFp64 = 3,  // W2(c): GridField over FP64 nodes in device global memory
+  kCellCached = 4,  // W2(d): CellCachedTextureField, the product's: W2(b) fetching on cell change
 };
 const char* field_path_name(FieldPath path);
 

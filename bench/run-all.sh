@@ -89,6 +89,22 @@ stage engine 35 --only engine
 stage cpu 35 --only cpu
 stage odeint 50 --only odeint
 
+# The Python peer: vmap'd JAX RK4 and diffrax Dopri5 on W1's right-hand side (bench/peers/).
+if python3 -c "import jax" >/dev/null 2>&1; then
+  limit=$(limit_for 100)
+  if [ "$limit" -gt 0 ]; then
+    note "JAX peer (limit $limit s)"
+    timeout --kill-after=10 "$limit" python3 "$here/peers/jax_ensemble.py" "$jsonl" \
+      --budget-s $((limit - 20)) >"$work/jax.jsonl" 2>>"$log" || note "JAX peer: exit status $?"
+    cat "$work/jax.jsonl" >>"$jsonl"
+  else
+    skip_line W1 "*" jax "time budget of ${budget} s spent"
+  fi
+else
+  note "JAX not importable: no Python peer"
+  skip_line W1 "*" jax "JAX not importable"
+fi
+
 # Static SASS of the bench kernels (FP64 and local-memory instruction counts, registers, stack).
 if command -v cuobjdump >/dev/null 2>&1 && [ "$(limit_for 40)" -gt 0 ]; then
   note "static SASS counts (cuobjdump)"

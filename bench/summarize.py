@@ -308,6 +308,32 @@ def summary_command(path):
                          f"{r.get('steps_per_traj')} steps, N = {r['n']:,}")
     lines.append("")
 
+    # The Python peer (bench/peers/jax_ensemble.py), at the largest N both ran.
+    peer_pairs = [("RK4", "uniform/clustered", "jax-vmap-rk4"),
+                  ("dopri5", "uniform/clustered/dopri5", "jax-diffrax-dopri5")]
+    rows = []
+    for label, variant, backend in peer_pairs:
+        peers = {r["n"]: r for r in done if r.get("backend") == backend
+                 and r.get("variant") == variant}
+        ours = {r["n"]: r for r in done if r.get("backend") == "eglider-gpu"
+                and r.get("workload") == "W1" and r.get("variant") == variant}
+        common = sorted(set(peers) & set(ours))
+        if not common:
+            continue
+        n = common[-1]
+        ratio = rate(ours[n]) / rate(peers[n]) if rate(peers[n]) else None
+        target = 100 if label == "dopri5" else None
+        rows.append([f"W1 {label}", n, rate(ours[n]), rate(peers[n]), ratio,
+                     ("pass" if ratio and ratio >= target else "FAIL") if target else "-",
+                     peers[n].get("jax_device", "?")])
+    if rows:
+        lines.append("## The JAX peer (vmap'd ensembles, FP64; target >= 100x on the adaptive "
+                     "workload)")
+        lines.append("")
+        lines.append(table(["workload", "N", "eglider traj-steps/s", "JAX traj-steps/s",
+                            "eglider/JAX", "100x", "JAX device"], rows))
+        lines.append("")
+
     # Flatness.
     lines.append("## Flatness: throughput at N = 1e7 over N = 1e5 (target within 10%)")
     lines.append("")
@@ -367,6 +393,16 @@ def summary_command(path):
                          r.get("device_bytes_per_sample")])
         lines.append(table(["variant", "traj-steps/s", "slowdown", "bytes written/s",
                             "of DRAM bandwidth", "B/sample"], rows))
+        lines.append("")
+
+    e1 = [r for r in done if r["workload"] == "E1"]
+    if e1:
+        lines.append("## The product kernel at each register budget (default campaign through "
+                     "GpuEngine, dopri5, one day)")
+        lines.append("")
+        rows = [[r["variant"].rsplit("/", 1)[-1], r["n"], r.get("time_s"), r.get("samples_per_s")]
+                for r in e1]
+        lines.append(table(["register budget", "samples", "s (median)", "samples/s"], rows))
         lines.append("")
 
     # End to end.

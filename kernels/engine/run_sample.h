@@ -78,15 +78,30 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
 
 // A sample from its drawn parameters: its models, the propagation with the hold tracker, the
 // outcome. The GPU backend draws in a kernel of its own and runs this from the draws in global
-// memory, so the propagation kernel keeps no per-target array (and no stack frame).
-template <class Field>
-EGLIDER_HD SampleResult simulate_sample(const EngineSettings& s, const Field& field,
-                                        const SampleDraws& draws) {
+// memory, so the propagation kernel keeps no per-target array (and no stack frame). The
+// integrator is a template parameter here so that each GPU kernel holds one integrator's
+// registers, not the larger of the two.
+template <IntegratorKind Integrator, class Field>
+EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Field& field,
+                                             const SampleDraws& draws) {
   const SampleSetup setup = make_sample_setup(s, draws);
   const TranslationalRhs<Field> rhs{setup.model, scaled(field, setup.field_scale)};
   HoldTracker hold{s.hold, s.propagation.events.body_radius_m};
-  const auto run = propagate(rhs, s.propagation, setup.initial, hold);
-  return classify_sample(run, hold, s.propagation.duration_s);
+  if constexpr (Integrator == IntegratorKind::kRk4) {
+    const auto run = propagate_rk4(rhs, s.propagation, setup.initial, hold);
+    return classify_sample(run, hold, s.propagation.duration_s);
+  } else {
+    const auto run = propagate_dopri5(rhs, s.propagation, setup.initial, hold);
+    return classify_sample(run, hold, s.propagation.duration_s);
+  }
+}
+
+template <class Field>
+EGLIDER_HD SampleResult simulate_sample(const EngineSettings& s, const Field& field,
+                                        const SampleDraws& draws) {
+  return s.propagation.integrator == IntegratorKind::kRk4
+             ? simulate_sample_with<IntegratorKind::kRk4>(s, field, draws)
+             : simulate_sample_with<IntegratorKind::kDopri5>(s, field, draws);
 }
 
 template <class Field>

@@ -1,5 +1,6 @@
-#include <thrust/count.h>
-#include <thrust/execution_policy.h>
+#include <cstring>
+#include <stdexcept>
+#include <type_traits>
 
 #include "kernels/engine/run_sample.h"
 #include "kernels/gpu/cuda_check.h"
@@ -21,38 +22,139 @@ __global__ void __launch_bounds__(kThreadsPerBlock)
   draw_sample(*plan, first + i, &draws[i]);
 }
 
-template <class Field>
-__global__ void __launch_bounds__(kThreadsPerBlock)
+// MinBlocksPerSm caps the registers at 65536 / (128 MinBlocksPerSm) per thread: 1 (or 2) leaves
+// the compiler free (up to 255); 3 and 4 (170, 128) trade spills for occupancy.
+template <IntegratorKind Integrator, int MinBlocksPerSm, class Field>
+__global__ void __launch_bounds__(kThreadsPerBlock, MinBlocksPerSm)
     sample_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
                   long long count, SampleResult* results) {
   const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
   if (i >= count)
     return;
-  results[i] = simulate_sample(settings, field, draws[i]);
+  results[i] = simulate_sample_with<Integrator>(settings, field, draws[i]);
 }
 
-struct HasOutcome {
-  SampleOutcome outcome;
-  __device__ bool operator()(const SampleResult& r) const { return r.outcome == outcome; }
+template <IntegratorKind Integrator, class Field>
+void launch_with_budget(int min_blocks_per_sm, unsigned grid, cudaStream_t stream,
+                        const EngineSettings& settings, const Field& field,
+                        const SampleDraws* draws, long long count, SampleResult* results) {
+  constexpr int block = kThreadsPerBlock;
+  // Register budgets other than the compiler's own are built for the gridded field only, the
+  // default campaign's path: it is what GpuEngineTuning sweeps (bench/).
+  if constexpr (std::is_same_v<Field, CellCachedTextureField>) {
+    switch (min_blocks_per_sm) {
+      case 3:
+        sample_kernel<Integrator, 3>
+            <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
+        return;
+      case 4:
+        sample_kernel<Integrator, 4>
+            <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
+        return;
+      default:
+        break;
+    }
+  }
+  sample_kernel<Integrator, 1><<<grid, block, 0, stream>>>(settings, field, draws, count, results);
+}
+
+// The campaign's integrator is fixed for the run: one kernel per integrator and field type.
+template <class Field>
+void launch_sample_kernel(int min_blocks_per_sm, unsigned grid, cudaStream_t stream,
+                          const EngineSettings& settings, const Field& field,
+                          const SampleDraws* draws, long long count, SampleResult* results) {
+  if (settings.propagation.integrator == IntegratorKind::kRk4) {
+    launch_with_budget<IntegratorKind::kRk4>(min_blocks_per_sm, grid, stream, settings, field,
+                                             draws, count, results);
+  } else {
+    launch_with_budget<IntegratorKind::kDopri5>(min_blocks_per_sm, grid, stream, settings, field,
+                                                draws, count, results);
+  }
+}
+
+// Outcome counts of a batch: one ballot per outcome per warp, one atomic per outcome per warp.
+__global__ void count_outcomes_kernel(const SampleResult* __restrict__ results, long long count,
+                                      unsigned long long* counts) {
+  const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
+  const int outcome = i < count ? static_cast<int>(results[i].outcome) : -1;
+  for (int k = 0; k < kSampleOutcomeCount; ++k) {
+    const unsigned lanes = __ballot_sync(0xffffffffu, outcome == k);
+    if ((threadIdx.x & 31) == 0 && lanes)
+      atomicAdd(&counts[k], static_cast<unsigned long long>(__popc(lanes)));
+  }
+}
+
+struct PinnedFree {
+  void operator()(void* p) const { cudaFreeHost(p); }
+};
+template <class T>
+using PinnedBuffer = std::unique_ptr<T[], PinnedFree>;
+
+template <class T>
+PinnedBuffer<T> pinned_alloc(size_t count) {
+  void* p = nullptr;
+  EGLIDER_CUDA_CHECK(cudaMallocHost(&p, count * sizeof(T)));
+  return PinnedBuffer<T>(static_cast<T*>(p));
+}
+
+struct StreamDestroy {
+  void operator()(cudaStream_t s) const { cudaStreamDestroy(s); }
+};
+using Stream = std::unique_ptr<CUstream_st, StreamDestroy>;
+
+// One batch in flight: its stream, device buffers and the page-locked host copies.
+struct BatchSlot {
+  Stream stream;
+  long long capacity = 0;
+  DeviceBuffer<SampleResult> results;
+  DeviceBuffer<SampleDraws> draws;
+  DeviceBuffer<unsigned long long> counts;
+  PinnedBuffer<SampleResult> host_results;
+  PinnedBuffer<SampleDraws> host_draws;
+  PinnedBuffer<unsigned long long> host_counts;
+  long long first = 0, count = 0;
+
+  void reserve(long long n) {
+    if (!stream) {
+      cudaStream_t st = nullptr;
+      EGLIDER_CUDA_CHECK(cudaStreamCreateWithFlags(&st, cudaStreamNonBlocking));
+      stream.reset(st);
+      counts = device_alloc<unsigned long long>(kSampleOutcomeCount);
+      host_counts = pinned_alloc<unsigned long long>(kSampleOutcomeCount);
+    }
+    if (n <= capacity)
+      return;
+    // Free before allocating: the old buffers must not count against the new ones.
+    results.reset();
+    draws.reset();
+    host_results.reset();
+    host_draws.reset();
+    results = device_alloc<SampleResult>(static_cast<size_t>(n));
+    draws = device_alloc<SampleDraws>(static_cast<size_t>(n));
+    host_results = pinned_alloc<SampleResult>(static_cast<size_t>(n));
+    host_draws = pinned_alloc<SampleDraws>(static_cast<size_t>(n));
+    capacity = n;
+  }
 };
 
 }  // namespace
 
 struct GpuEngine::Impl {
   EngineSettings settings;
+  GpuEngineTuning tuning;
   std::variant<NoField, UniformField, GridField> field;
   std::unique_ptr<DeviceTexture> texture;
   DeviceBuffer<DispersionPlan> plan;
-  DeviceBuffer<SampleResult> results;
-  DeviceBuffer<SampleDraws> draws;
-  long long capacity = 0;
+  BatchSlot slots[2];
+  long long launched = 0, finished = 0;  // batches so far; slot of batch b: b % 2
 };
 
 GpuEngine::GpuEngine(const EngineSettings& settings,
                      const std::variant<NoField, UniformField, GridField>& field, TextureMode mode,
-                     const DispersionPlan& plan)
+                     const DispersionPlan& plan, GpuEngineTuning tuning)
     : impl_(std::make_unique<Impl>()) {
   impl_->settings = settings;
+  impl_->tuning = tuning;
   impl_->field = field;
   if (const GridField* grid = std::get_if<GridField>(&field)) {
     impl_->texture = std::make_unique<DeviceTexture>(*grid, mode);
@@ -65,7 +167,68 @@ GpuEngine::GpuEngine(const EngineSettings& settings,
 GpuEngine::~GpuEngine() = default;
 
 size_t GpuEngine::bytes_per_sample() {
-  return sizeof(SampleResult) + sizeof(SampleDraws);
+  return 2 * (sizeof(SampleResult) + sizeof(SampleDraws));
+}
+
+int GpuEngine::batches_in_flight() const {
+  return static_cast<int>(impl_->launched - impl_->finished);
+}
+
+void GpuEngine::launch(long long first, long long count) {
+  Impl& s = *impl_;
+  if (count <= 0)
+    throw std::logic_error("GpuEngine::launch: empty batch");
+  if (batches_in_flight() >= 2)
+    throw std::logic_error("GpuEngine::launch: two batches already in flight");
+  BatchSlot& slot = s.slots[s.launched % 2];
+  slot.reserve(count);
+  slot.first = first;
+  slot.count = count;
+  cudaStream_t stream = slot.stream.get();
+  // Zeroed first so that struct padding reaches the host (and the results file) as zeros.
+  EGLIDER_CUDA_CHECK(cudaMemsetAsync(slot.results.get(), 0, count * sizeof(SampleResult), stream));
+  EGLIDER_CUDA_CHECK(cudaMemsetAsync(slot.draws.get(), 0, count * sizeof(SampleDraws), stream));
+  EGLIDER_CUDA_CHECK(cudaMemsetAsync(slot.counts.get(), 0,
+                                     kSampleOutcomeCount * sizeof(unsigned long long), stream));
+  const int block = kThreadsPerBlock;
+  const unsigned grid = static_cast<unsigned>((count + block - 1) / block);
+  draw_kernel<<<grid, block, 0, stream>>>(s.plan.get(), first, count, slot.draws.get());
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
+  const int budget = s.tuning.min_blocks_per_sm;
+  if (s.texture) {
+    launch_sample_kernel(budget, grid, stream, s.settings,
+                         CellCachedTextureField{s.texture->sampler(), {}}, slot.draws.get(), count,
+                         slot.results.get());
+  } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
+    launch_sample_kernel(budget, grid, stream, s.settings, *uniform, slot.draws.get(), count,
+                         slot.results.get());
+  } else {
+    launch_sample_kernel(budget, grid, stream, s.settings, NoField{}, slot.draws.get(), count,
+                         slot.results.get());
+  }
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
+  count_outcomes_kernel<<<grid, block, 0, stream>>>(slot.results.get(), count, slot.counts.get());
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
+  EGLIDER_CUDA_CHECK(cudaMemcpyAsync(slot.host_results.get(), slot.results.get(),
+                                     count * sizeof(SampleResult), cudaMemcpyDeviceToHost, stream));
+  EGLIDER_CUDA_CHECK(cudaMemcpyAsync(slot.host_draws.get(), slot.draws.get(),
+                                     count * sizeof(SampleDraws), cudaMemcpyDeviceToHost, stream));
+  EGLIDER_CUDA_CHECK(cudaMemcpyAsync(slot.host_counts.get(), slot.counts.get(),
+                                     kSampleOutcomeCount * sizeof(unsigned long long),
+                                     cudaMemcpyDeviceToHost, stream));
+  ++s.launched;
+}
+
+GpuBatchView GpuEngine::finish(std::array<long long, kSampleOutcomeCount>* outcome_counts) {
+  Impl& s = *impl_;
+  if (batches_in_flight() == 0)
+    throw std::logic_error("GpuEngine::finish: no batch in flight");
+  BatchSlot& slot = s.slots[s.finished % 2];
+  ++s.finished;  // a failed batch is not retried: the engine's error ends the run
+  EGLIDER_CUDA_CHECK(cudaStreamSynchronize(slot.stream.get()));
+  for (int k = 0; k < kSampleOutcomeCount; ++k)
+    (*outcome_counts)[k] += static_cast<long long>(slot.host_counts[k]);
+  return {slot.first, slot.count, slot.host_results.get(), slot.host_draws.get()};
 }
 
 void GpuEngine::run_batch(long long first, long long count, SampleResult* results,
@@ -73,38 +236,12 @@ void GpuEngine::run_batch(long long first, long long count, SampleResult* result
                           std::array<long long, kSampleOutcomeCount>* outcome_counts) {
   if (count <= 0)
     return;
-  Impl& s = *impl_;
-  if (count > s.capacity) {
-    s.results = device_alloc<SampleResult>(static_cast<size_t>(count));
-    s.draws = device_alloc<SampleDraws>(static_cast<size_t>(count));
-    s.capacity = count;
-  }
-  EGLIDER_CUDA_CHECK(cudaMemset(s.results.get(), 0, count * sizeof(SampleResult)));
-  EGLIDER_CUDA_CHECK(cudaMemset(s.draws.get(), 0, count * sizeof(SampleDraws)));
-  const int block = kThreadsPerBlock;
-  const unsigned grid = static_cast<unsigned>((count + block - 1) / block);
-  draw_kernel<<<grid, block>>>(s.plan.get(), first, count, s.draws.get());
-  EGLIDER_CUDA_CHECK(cudaGetLastError());
-  if (s.texture) {
-    sample_kernel<<<grid, block>>>(s.settings, s.texture->sampler(), s.draws.get(), count,
-                                   s.results.get());
-  } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
-    sample_kernel<<<grid, block>>>(s.settings, *uniform, s.draws.get(), count, s.results.get());
-  } else {
-    sample_kernel<<<grid, block>>>(s.settings, NoField{}, s.draws.get(), count, s.results.get());
-  }
-  EGLIDER_CUDA_CHECK(cudaGetLastError());
-  EGLIDER_CUDA_CHECK(cudaDeviceSynchronize());
-  for (int k = 0; k < kSampleOutcomeCount; ++k) {
-    (*outcome_counts)[k] +=
-        thrust::count_if(thrust::device, s.results.get(), s.results.get() + count,
-                         HasOutcome{static_cast<SampleOutcome>(k)});
-  }
-  EGLIDER_CUDA_CHECK(cudaGetLastError());
-  EGLIDER_CUDA_CHECK(
-      cudaMemcpy(results, s.results.get(), count * sizeof(SampleResult), cudaMemcpyDeviceToHost));
-  EGLIDER_CUDA_CHECK(
-      cudaMemcpy(draws, s.draws.get(), count * sizeof(SampleDraws), cudaMemcpyDeviceToHost));
+  while (batches_in_flight() > 0)
+    finish(outcome_counts);
+  launch(first, count);
+  const GpuBatchView view = finish(outcome_counts);
+  std::memcpy(results, view.results, count * sizeof(SampleResult));
+  std::memcpy(draws, view.draws, count * sizeof(SampleDraws));
 }
 
 }  // namespace eglider

@@ -14,21 +14,46 @@
 
 namespace eglider {
 
+// Launch choices that change speed, never results (benchmarks sweep them).
+struct GpuEngineTuning {
+  // 0: the compiler's register allocation; 3 or 4: at least that many blocks of 128 threads
+  // resident per SM (registers capped at 170 or 128), for the gridded field's kernels.
+  int min_blocks_per_sm = 0;
+};
+
+// A finished batch, in page-locked host memory owned by the engine: valid until the batch after
+// the next one is launched (the engine keeps two batches in flight).
+struct GpuBatchView {
+  long long first = 0, count = 0;
+  const SampleResult* results = nullptr;
+  const SampleDraws* draws = nullptr;
+};
+
 class GpuEngine {
  public:
   GpuEngine(const EngineSettings& settings,
             const std::variant<NoField, UniformField, GridField>& field, TextureMode mode,
-            const DispersionPlan& plan);
+            const DispersionPlan& plan, GpuEngineTuning tuning = {});
   ~GpuEngine();
   GpuEngine(const GpuEngine&) = delete;
   GpuEngine& operator=(const GpuEngine&) = delete;
 
-  // Samples [first, first + count) into results[0, count) and draws[0, count) (host memory);
-  // adds the batch's outcome counts, reduced on the device, to outcome_counts.
+  // Pipelined use: launch() queues samples [first, first + count) (draws, propagation, outcome
+  // counts and the copy back, on a stream of their own) and returns at once; finish() waits for
+  // the oldest launched batch and hands it over. At most two batches are in flight, so the host
+  // writes one batch while the device runs the next. Throws std::logic_error past two, or on a
+  // finish() with nothing launched.
+  void launch(long long first, long long count);
+  GpuBatchView finish(std::array<long long, kSampleOutcomeCount>* outcome_counts);
+  int batches_in_flight() const;
+
+  // Synchronous: samples [first, first + count) into results[0, count) and draws[0, count)
+  // (host memory); adds the batch's outcome counts, reduced on the device, to outcome_counts.
   void run_batch(long long first, long long count, SampleResult* results, SampleDraws* draws,
                  std::array<long long, kSampleOutcomeCount>* outcome_counts);
 
-  // Device bytes per sample in flight (results + draws), for choosing batch sizes.
+  // Bytes per sample of batch size, on the device and in page-locked host memory alike: results
+  // and draws for each of the two batches in flight.
   static size_t bytes_per_sample();
 
  private:

@@ -18,6 +18,11 @@ inline const char* texture_mode_name(TextureMode mode) {
   return mode == TextureMode::kHardwareLinear ? "hardware-linear" : "precise";
 }
 
+// Samples `field` (precise texture) along `walks` paths, one GPU thread each, walk w visiting
+// points[n * walks + w] in order: with the kernels' cell cache or without (tests).
+std::vector<FieldSample> sample_walks_gpu(const GridField& field, bool cell_cached,
+                                          const std::vector<Vec3>& points_ric_m, int walks);
+
 // Samples `field` at RIC points on the GPU through the texture path (tests, error measurement).
 std::vector<FieldGradientSample> sample_field_gpu(const GridField& field, TextureMode mode,
                                                   const std::vector<Vec3>& points_ric_m);

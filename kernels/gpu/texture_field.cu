@@ -1,3 +1,4 @@
+#include <stdexcept>
 #include <vector>
 
 #include "kernels/gpu/cuda_check.h"
@@ -57,7 +58,35 @@ __global__ void sample_kernel(TextureField field, const Vec3* points, FieldGradi
     out[i] = field.sample_with_gradient(points[i]);
 }
 
+// Walk w visits points[n * walks + w] for n = 0, 1, ... in order, so the cached sampler keeps its
+// cell from one point to the next as a propagating sample does.
+__global__ void walk_kernel(TextureField field, bool cell_cached, const Vec3* points,
+                            FieldSample* out, int walks, int length) {
+  const int w = blockIdx.x * blockDim.x + threadIdx.x;
+  if (w >= walks)
+    return;
+  const CellCachedTextureField cached{field, {}};
+  for (int n = 0; n < length; ++n) {
+    const long long i = static_cast<long long>(n) * walks + w;
+    out[i] = cell_cached ? cached.sample(points[i]) : field.sample(points[i]);
+  }
+}
+
 }  // namespace
+
+std::vector<FieldSample> sample_walks_gpu(const GridField& field, bool cell_cached,
+                                          const std::vector<Vec3>& points_ric_m, int walks) {
+  if (points_ric_m.empty() || walks <= 0 || points_ric_m.size() % walks != 0)
+    throw std::invalid_argument("sample_walks_gpu: points must be a whole number of walks");
+  const DeviceTexture texture(field, TextureMode::kPrecise);
+  const auto d_points = device_copy_of(points_ric_m);
+  const auto d_out = device_zeros<FieldSample>(points_ric_m.size());
+  const int length = static_cast<int>(points_ric_m.size() / walks);
+  walk_kernel<<<(walks + 127) / 128, 128>>>(texture.sampler(), cell_cached, d_points.get(),
+                                            d_out.get(), walks, length);
+  EGLIDER_CUDA_CHECK(cudaGetLastError());
+  return host_copy_of(d_out, points_ric_m.size());
+}
 
 std::vector<FieldGradientSample> sample_field_gpu(const GridField& field, TextureMode mode,
                                                   const std::vector<Vec3>& points_ric_m) {

@@ -4,6 +4,7 @@
 // dynamics with the field read through the texture unit.
 #include <cuda_runtime.h>
 
+#include "kernels/fields/cell_cache.h"
 #include "kernels/fields/grid_geometry.h"
 #include "kernels/fields/trilinear.h"
 #include "kernels/gpu/gpu_field.h"
@@ -67,6 +68,30 @@ struct TextureField {
 
 EGLIDER_HD TextureField scaled(TextureField field, double factor) {
   field.scale *= factor;
+  return field;
+}
+
+// The precise texture path with the sample's current cell held in registers (cell_cache.h): the
+// Monte Carlo kernels' gridded field. Bit-identical to TextureField; one per thread, since the
+// cache is the thread's own (mutable: the dynamics sample their field through a const RHS).
+struct CellCachedTextureField {
+  TextureField texture;
+  mutable CellCache<TexturePointFetch, float> cache;
+
+  EGLIDER_HD FieldSample sample(Vec3 r) const {
+    if (texture.mode == TextureMode::kHardwareLinear)
+      return texture.sample(r);
+    return scaled_sample(cache.sample(texture.geometry, TexturePointFetch{texture.texture}, r),
+                         texture.scale);
+  }
+  EGLIDER_HD FieldGradientSample sample_with_gradient(Vec3 r) const {
+    return texture.sample_with_gradient(r);
+  }
+  EGLIDER_HD double domain_distance_m(Vec3 r) const { return texture.domain_distance_m(r); }
+};
+
+EGLIDER_HD CellCachedTextureField scaled(CellCachedTextureField field, double factor) {
+  field.texture.scale *= factor;
   return field;
 }
 

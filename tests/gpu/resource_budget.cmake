@@ -2,9 +2,11 @@
 # resource report (scripts/cuda-resource-report.cmake): registers per thread, stack frame and
 # spills. The budgets hold the kernels where they are (docs/performance.md, "Kernel resources"):
 # the propagation kernel keeps no per-sample arrays on its stack since the draws moved to a
-# kernel of their own (416 -> 40 bytes).
+# kernel of their own (416 -> 40 bytes), and no kernel the product launches by default spills.
+# The register-capped tuning variants (sample_kernel<..., 3 or 4, ...>, GpuEngineTuning) spill by
+# design and are only counted.
 #   cmake -DREPORT=gpu_engine.resource-usage.txt -P resource_budget.cmake
-set(budget_sample_kernel_registers 240)
+set(budget_sample_kernel_registers 255)
 set(budget_sample_kernel_stack_bytes 48)
 set(budget_draw_kernel_registers 96)
 set(budget_draw_kernel_stack_bytes 96)
@@ -12,12 +14,15 @@ set(budget_draw_kernel_stack_bytes 96)
 file(STRINGS "${REPORT}" lines)
 set(kernel "")
 set(checked 0)
+set(tuning_variants 0)
 set(failures "")
 foreach(line IN LISTS lines)
   if(line MATCHES "Compiling entry function '([^']+)'")
     set(name "${CMAKE_MATCH_1}")
     set(kernel "")
-    if(name MATCHES "sample_kernel")
+    if(name MATCHES "sample_kernel.*ELi[34]E")
+      math(EXPR tuning_variants "${tuning_variants} + 1")
+    elseif(name MATCHES "sample_kernel")
       set(kernel sample_kernel)
     elseif(name MATCHES "draw_kernel")
       set(kernel draw_kernel)
@@ -38,11 +43,15 @@ foreach(line IN LISTS lines)
     set(kernel "")
   endif()
 endforeach()
-if(checked LESS 4)
-  message(FATAL_ERROR "resource budget: found ${checked} of the 4 engine kernels in ${REPORT}")
+# Per integrator (RK4, dopri5) and field (none, uniform, cell-cached texture), plus draw_kernel.
+if(checked LESS 7)
+  message(FATAL_ERROR "resource budget: found ${checked} of the 7 engine kernels in ${REPORT}")
+endif()
+if(tuning_variants LESS 4)
+  message(FATAL_ERROR "resource budget: found ${tuning_variants} of the 4 register-capped variants in ${REPORT}")
 endif()
 if(failures)
   string(REPLACE ";" "\n  " text "${failures}")
   message(FATAL_ERROR "resource budget exceeded:\n  ${text}")
 endif()
-message(STATUS "resource budget: ${checked} engine kernels within budget")
+message(STATUS "resource budget: ${checked} engine kernels within budget, ${tuning_variants} tuning variants")

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -141,6 +142,39 @@ TEST_CASE("Texture modes against the CPU FP64 path on the pic-like field", "[gpu
   CHECK(precise.max_e_rel < 1e-5);
   CHECK(precise.max_phi_abs < 1e-5);
   CHECK(hardware.rms_e_rel > 10.0 * precise.rms_e_rel);
+}
+
+// The Monte Carlo kernels sample the grid through the cell cache: it must change nothing.
+TEST_CASE("The cell-cached texture path is bit-identical to the precise texture path", "[gpu]") {
+  const FieldData field = study_like_field(false);
+  const GridField cpu = field.view();
+  // 4096 walks of 64 points: small steps (cell kept) with jumps (cell changed), across mirror
+  // planes and the domain's faces.
+  const int walks = 4096, length = 64;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> step(0.0, 0.4);
+  std::uniform_real_distribution<double> x(-70.0, 130.0), yz(-50.0, 50.0);
+  std::vector<Vec3> start(walks);
+  for (Vec3& r : start)
+    r = {x(rng), yz(rng), yz(rng)};
+  std::vector<Vec3> points(static_cast<size_t>(walks) * length);
+  for (int n = 0; n < length; ++n)
+    for (int w = 0; w < walks; ++w) {
+      Vec3& r = start[w];
+      r = n % 16 == 15 ? Vec3{x(rng), yz(rng), yz(rng)} : r + Vec3{step(rng), step(rng), step(rng)};
+      points[static_cast<size_t>(n) * walks + w] = r;
+    }
+  const std::vector<FieldSample> cached = sample_walks_gpu(cpu, true, points, walks);
+  const std::vector<FieldSample> plain = sample_walks_gpu(cpu, false, points, walks);
+  long long mismatches = 0, inside = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    inside += plain[i].inside_domain;
+    mismatches += std::memcmp(&cached[i].e_field_V_m, &plain[i].e_field_V_m, sizeof(Vec3)) != 0 ||
+                  std::memcmp(&cached[i].potential_V, &plain[i].potential_V, sizeof(double)) != 0 ||
+                  cached[i].inside_domain != plain[i].inside_domain;
+  }
+  CHECK(mismatches == 0);
+  CHECK(inside > static_cast<long long>(points.size()) / 4);  // most walks sample the field
 }
 
 TEST_CASE("GPU propagation through the texture matches the CPU grid path", "[gpu]") {

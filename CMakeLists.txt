@@ -47,12 +47,6 @@ find_package(Catch2 2.13 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE EGLIDER_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT EGLIDER_GIT_SHA)
-  set(EGLIDER_GIT_SHA "unknown")
-endif()
-
 # One library per layer, each linked only to the layers below it (docs/architecture.md);
 # scripts/check-layers.cmake fails the build on an #include that points upward.
 function(eglider_add_layer name)

@@ -19,9 +19,8 @@ if(EGLIDER_BOOST_ODEINT_INCLUDE_DIR)
   target_include_directories(eglider_bench SYSTEM PRIVATE ${EGLIDER_BOOST_ODEINT_INCLUDE_DIR})
   target_compile_definitions(eglider_bench PRIVATE EGLIDER_BENCH_HAVE_ODEINT=1)
 endif()
-# The commit and flags are printed in every JSON line (the SHA is read at configure time).
-target_compile_definitions(eglider_bench PRIVATE EGLIDER_BENCH_GIT_SHA="${EGLIDER_GIT_SHA}"
-                           EGLIDER_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+# The build type is printed in every JSON line, with the commit of build_info.h.
+target_compile_definitions(eglider_bench PRIVATE EGLIDER_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 # Same CUDA options as the product library (kernels/gpu/CMakeLists.txt); Boost.Fusion's
 # defaulted __host__ __device__ members warn under nvcc 13 (#20012), harmlessly.
 target_compile_options(eglider_bench PRIVATE

@@ -32,11 +32,9 @@
 #include "bench/flop_counts.h"
 #include "bench/gpu_workloads.h"
 #include "bench/peers/odeint_thrust.h"
+#include "build_info.h"
 #include "host/model/model_factory.h"
 
-#ifndef EGLIDER_BENCH_GIT_SHA
-#define EGLIDER_BENCH_GIT_SHA "unknown"
-#endif
 #ifndef EGLIDER_BENCH_BUILD_TYPE
 #define EGLIDER_BENCH_BUILD_TYPE "unknown"
 #endif
@@ -159,7 +157,7 @@ void emit(Context& c, json j) {
   j["host_cpu"] = c.cpu.model;
   j["host_logical_cpus"] = c.cpu.logical_cpus;
   j["host_physical_cores"] = c.cpu.physical_cores;
-  j["git_sha"] = EGLIDER_BENCH_GIT_SHA;
+  j["git_sha"] = build_info::kGitSha;
   j["build_type"] = EGLIDER_BENCH_BUILD_TYPE;
   j["date"] = c.date;
   *c.out << j.dump() << std::endl;

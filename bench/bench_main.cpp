@@ -940,7 +940,7 @@ int run(int argc, char** argv) {
   std::cerr << fmt::format(
       "eglider_bench {} on {} ({} SMs, {} MHz, FP64 peak {:.1f} TFLOP/s), "
       "host {} ({} threads)\n",
-      EGLIDER_BENCH_GIT_SHA, c.have_device ? c.device.name : "no GPU", c.device.sm_count,
+      build_info::kGitSha, c.have_device ? c.device.name : "no GPU", c.device.sm_count,
       c.device.clock_khz / 1000, c.device.fp64_peak_flops * 1e-12, c.cpu.model, c.cpu.logical_cpus);
   const long long n_max = o.sizes.empty() ? 0 : o.sizes.back();
   c.clustered = clustered_states(std::max(n_max, std::max(o.cpu_n, o.check_n)), 1000);

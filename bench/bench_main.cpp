@@ -627,14 +627,17 @@ void run_w4(Context& c) {
 // GpuEngine at each register budget: the kernel eglider run launches, in samples per second.
 void run_engine_budgets(Context& c) {
   const long long n = max_size(c, 1LL << 20);
-  for (int min_blocks : {0, 3, 4}) {
+  const GpuEngineTuning tunings[4] = {{0, false}, {3, false}, {4, false}, {0, true}};
+  for (const GpuEngineTuning& tuning : tunings) {
+    const int min_blocks = tuning.min_blocks_per_sm;
     const std::string variant =
-        fmt::format("engine/cell-cached/study/default-campaign/min-blocks-{}", min_blocks);
+        fmt::format("engine/cell-cached/study/default-campaign/min-blocks-{}{}", min_blocks,
+                    tuning.refill_lanes ? "/refill" : "");
     if (n == 0 || !variant_selected(c, variant))
       continue;
     EngineRunStats s;
     try {
-      s = run_engine_gpu(c.campaign, n, c.o.warmup, c.o.repeats, GpuEngineTuning{min_blocks});
+      s = run_engine_gpu(c.campaign, n, c.o.warmup, c.o.repeats, tuning);
     } catch (const std::exception& e) {
       emit_skipped(c, "E1", variant, "eglider-engine-gpu", n, std::string("error: ") + e.what());
       continue;
@@ -643,6 +646,7 @@ void run_engine_budgets(Context& c) {
     j["integrator"] = "dopri5";
     j["duration_s"] = c.campaign.propagation.duration_s;
     j["min_blocks_per_sm"] = min_blocks;
+    j["refill_lanes"] = tuning.refill_lanes;
     j["timing"] =
         "wall clock around one GpuEngine::run_batch: draws, propagation, classification, outcome "
         "counts, results and draws copied out";

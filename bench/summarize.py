@@ -400,8 +400,8 @@ def summary_command(path):
         lines.append("## The product kernel at each register budget (default campaign through "
                      "GpuEngine, dopri5, one day)")
         lines.append("")
-        rows = [[r["variant"].rsplit("/", 1)[-1], r["n"], r.get("time_s"), r.get("samples_per_s")]
-                for r in e1]
+        rows = [[r["variant"].split("default-campaign/", 1)[-1], r["n"], r.get("time_s"),
+                 r.get("samples_per_s")] for r in e1]
         lines.append(table(["register budget", "samples", "s (median)", "samples/s"], rows))
         lines.append("")
 

@@ -189,69 +189,111 @@ EGLIDER_HD PropagationResult<N> propagate_rk4(const Rhs& f, const PropagationSet
   return result;
 }
 
-template <class Rhs, int N, class Observer>
-EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const PropagationSettings& ps,
-                                                 const StateVector<N>& y0, Observer& observer) {
-  PropagationResult<N> result{Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
-  observer(0.0, y0);
-  if (detail::starts_in_event(f, ps.events, y0, result))
-    return result;
-  StateVector<N> y = y0;
-  StateVector<N> k1 = f(0.0, y);
-  result.rhs_evaluations = 1;
-  double t = 0.0;
-  double h = std::fmin(std::fmin(ps.step_s, ps.max_step_s), ps.duration_s);
-  bool after_rejection = false;
-  while (t < ps.duration_s) {
-    if (result.accepted_steps + result.rejected_steps >= ps.max_steps) {
-      result.outcome = Outcome::kStepLimit;
-      break;
+// propagate_dopri5 as a resumable object: start(), then step() (one trial, accepted or not)
+// until done(). propagate_dopri5 runs it to the end; the GPU engine's refilling kernel runs one
+// trial per iteration for every lane, so that a lane whose sample ended takes the next sample
+// instead of idling until the warp's longest sample ends.
+template <class Rhs, int N>
+class Dopri5Propagation {
+ public:
+  template <class Observer>
+  EGLIDER_HD void start(const Rhs& f, const PropagationSettings& ps, const StateVector<N>& y0,
+                        Observer& observer) {
+    result_ = {Outcome::kCompleted, 0.0, y0, false, {}, 0, 0, 0};
+    observer(0.0, y0);
+    done_ = detail::starts_in_event(f, ps.events, y0, result_);
+    if (done_)
+      return;
+    y_ = y0;
+    k1_ = f(0.0, y_);
+    result_.rhs_evaluations = 1;
+    t_ = 0.0;
+    h_ = std::fmin(std::fmin(ps.step_s, ps.max_step_s), ps.duration_s);
+    after_rejection_ = false;
+    end_if_at_duration(ps);
+  }
+
+  template <class Observer>
+  EGLIDER_HD void step(const Rhs& f, const PropagationSettings& ps, Observer& observer) {
+    if (result_.accepted_steps + result_.rejected_steps >= ps.max_steps) {
+      result_.outcome = Outcome::kStepLimit;
+      end_at_current_state();
+      return;
     }
-    const double remaining = ps.duration_s - t;
+    const double remaining = ps.duration_s - t_;
     // Take the rest in one step when it is within 1e-12 relative of the proposed step.
-    const bool last = h >= remaining * (1.0 - 1e-12);
-    const double h_try = last ? remaining : h;
-    const Dopri5Trial<N> trial = dopri5_trial(f, t, y, k1, h_try, ps.rtol, ps.atol);
-    result.rhs_evaluations += 6;
+    const bool last = h_ >= remaining * (1.0 - 1e-12);
+    const double h_try = last ? remaining : h_;
+    const Dopri5Trial<N> trial = dopri5_trial(f, t_, y_, k1_, h_try, ps.rtol, ps.atol);
+    result_.rhs_evaluations += 6;
     // NaN compares false; an infinite y1 can still give a finite norm, so test it too.
     const bool accept = trial.error_norm <= 1.0 && all_finite(trial.y1);
     if (!accept) {
-      ++result.rejected_steps;
+      ++result_.rejected_steps;
       const double factor =
           std::isfinite(trial.error_norm) ? dopri5_step_factor(trial.error_norm, true) : 0.2;
-      h = h_try * factor;
-      after_rejection = true;
-      if (h < ps.min_step_s) {
+      h_ = h_try * factor;
+      after_rejection_ = true;
+      if (h_ < ps.min_step_s) {
         if (!all_finite(trial.y1) || !std::isfinite(trial.error_norm)) {
-          detail::mark_nonfinite(t, y, result);
+          detail::mark_nonfinite(t_, y_, result_);
         } else {
-          result.outcome = Outcome::kStepUnderflow;
-          result.t_final_s = t;
-          result.final_state = y;
+          result_.outcome = Outcome::kStepUnderflow;
+          result_.t_final_s = t_;
+          result_.final_state = y_;
         }
-        return result;
+        done_ = true;
       }
-      continue;
+      return;
     }
-    ++result.accepted_steps;
+    ++result_.accepted_steps;
     const auto interp = [&](double theta) {
-      return dopri5_interpolate(y, k1, trial, h_try, theta);
+      return dopri5_interpolate(y_, k1_, trial, h_try, theta);
     };
-    if (detail::resolve_events(f, ps.events, t, h_try, trial.y1, interp, result)) {
-      observer(result.t_final_s, result.final_state);
-      return result;
+    if (detail::resolve_events(f, ps.events, t_, h_try, trial.y1, interp, result_)) {
+      observer(result_.t_final_s, result_.final_state);
+      done_ = true;
+      return;
     }
-    const double factor = dopri5_step_factor(trial.error_norm, after_rejection);
-    after_rejection = false;
-    t = last ? ps.duration_s : t + h_try;
-    y = trial.y1;
-    k1 = trial.k7;
-    observer(t, y);
-    h = std::fmax(ps.min_step_s, std::fmin(ps.max_step_s, h_try * factor));
+    const double factor = dopri5_step_factor(trial.error_norm, after_rejection_);
+    after_rejection_ = false;
+    t_ = last ? ps.duration_s : t_ + h_try;
+    y_ = trial.y1;
+    k1_ = trial.k7;
+    observer(t_, y_);
+    h_ = std::fmax(ps.min_step_s, std::fmin(ps.max_step_s, h_try * factor));
+    end_if_at_duration(ps);
   }
-  result.t_final_s = t;
-  result.final_state = y;
-  return result;
+
+  EGLIDER_HD bool done() const { return done_; }
+  EGLIDER_HD const PropagationResult<N>& result() const { return result_; }
+
+ private:
+  EGLIDER_HD void end_if_at_duration(const PropagationSettings& ps) {
+    if (!(t_ < ps.duration_s))
+      end_at_current_state();
+  }
+  EGLIDER_HD void end_at_current_state() {
+    result_.t_final_s = t_;
+    result_.final_state = y_;
+    done_ = true;
+  }
+
+  PropagationResult<N> result_;
+  StateVector<N> y_, k1_;
+  double t_ = 0.0, h_ = 0.0;
+  bool after_rejection_ = false;
+  bool done_ = false;
+};
+
+template <class Rhs, int N, class Observer>
+EGLIDER_HD PropagationResult<N> propagate_dopri5(const Rhs& f, const PropagationSettings& ps,
+                                                 const StateVector<N>& y0, Observer& observer) {
+  Dopri5Propagation<Rhs, N> run;
+  run.start(f, ps, y0, observer);
+  while (!run.done())
+    run.step(f, ps, observer);
+  return run.result();
 }
 
 template <class Rhs, int N, class Observer>

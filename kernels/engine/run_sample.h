@@ -96,6 +96,30 @@ EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Fiel
   }
 }
 
+// One sample of a dopri5 campaign as a resumable object (Dopri5Propagation): begin() sets the
+// sample up, step() runs one trial, result() classifies it once done(). simulate_sample_with
+// runs the same steps in one call; the GPU's refilling kernel interleaves them with the next
+// sample's.
+template <class Field>
+struct Dopri5Sample {
+  using Rhs = TranslationalRhs<Field>;
+  Rhs rhs;
+  HoldTracker hold;
+  Dopri5Propagation<Rhs, kTranslationalStateSize> run;
+
+  EGLIDER_HD void begin(const EngineSettings& s, const Field& field, const SampleDraws& draws) {
+    const SampleSetup setup = make_sample_setup(s, draws);
+    rhs = Rhs{setup.model, scaled(field, setup.field_scale)};
+    hold = HoldTracker{s.hold, s.propagation.events.body_radius_m};
+    run.start(rhs, s.propagation, setup.initial, hold);
+  }
+  EGLIDER_HD bool done() const { return run.done(); }
+  EGLIDER_HD void step(const EngineSettings& s) { run.step(rhs, s.propagation, hold); }
+  EGLIDER_HD SampleResult result(const EngineSettings& s) const {
+    return classify_sample(run.result(), hold, s.propagation.duration_s);
+  }
+};
+
 template <class Field>
 EGLIDER_HD SampleResult simulate_sample(const EngineSettings& s, const Field& field,
                                         const SampleDraws& draws) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
@@ -34,6 +35,49 @@ __global__ void __launch_bounds__(kThreadsPerBlock, MinBlocksPerSm)
   results[i] = simulate_sample_with<Integrator>(settings, field, draws[i]);
 }
 
+// dopri5 with refilling lanes: a fixed grid of resident threads takes samples from a counter and
+// runs one trial per iteration, so a lane whose sample ended (an impact, an escape) starts the
+// next sample at the next trial instead of idling until its warp's longest sample ends. Which
+// thread runs a sample never changes its result.
+template <class Field>
+__global__ void __launch_bounds__(kThreadsPerBlock)
+    refill_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
+                  long long count, SampleResult* results, unsigned long long* next_sample) {
+  long long i = static_cast<long long>(atomicAdd(next_sample, 1ull));
+  if (i >= count)
+    return;
+  Dopri5Sample<Field> sample;
+  sample.begin(settings, field, draws[i]);
+  for (;;) {
+    if (sample.done()) {
+      results[i] = sample.result(settings);
+      i = static_cast<long long>(atomicAdd(next_sample, 1ull));
+      if (i >= count)
+        return;
+      sample.begin(settings, field, draws[i]);
+    } else {
+      sample.step(settings);
+    }
+  }
+}
+
+template <class Field>
+void launch_refill(unsigned long long* next_sample, cudaStream_t stream,
+                   const EngineSettings& settings, const Field& field, const SampleDraws* draws,
+                   long long count, SampleResult* results) {
+  int device = 0, sms = 0, blocks_per_sm = 0;
+  EGLIDER_CUDA_CHECK(cudaGetDevice(&device));
+  EGLIDER_CUDA_CHECK(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device));
+  EGLIDER_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(
+      &blocks_per_sm, refill_kernel<Field>, kThreadsPerBlock, 0));
+  const long long resident = static_cast<long long>(sms) * blocks_per_sm;
+  const long long needed = (count + kThreadsPerBlock - 1) / kThreadsPerBlock;
+  const unsigned grid = static_cast<unsigned>(std::max(1LL, std::min(resident, needed)));
+  EGLIDER_CUDA_CHECK(cudaMemsetAsync(next_sample, 0, sizeof(unsigned long long), stream));
+  refill_kernel<<<grid, kThreadsPerBlock, 0, stream>>>(settings, field, draws, count, results,
+                                                       next_sample);
+}
+
 template <IntegratorKind Integrator, class Field>
 void launch_with_budget(int min_blocks_per_sm, unsigned grid, cudaStream_t stream,
                         const EngineSettings& settings, const Field& field,
@@ -60,10 +104,14 @@ void launch_with_budget(int min_blocks_per_sm, unsigned grid, cudaStream_t strea
 
 // The campaign's integrator is fixed for the run: one kernel per integrator and field type.
 template <class Field>
-void launch_sample_kernel(int min_blocks_per_sm, unsigned grid, cudaStream_t stream,
-                          const EngineSettings& settings, const Field& field,
-                          const SampleDraws* draws, long long count, SampleResult* results) {
-  if (settings.propagation.integrator == IntegratorKind::kRk4) {
+void launch_sample_kernel(const GpuEngineTuning& tuning, unsigned long long* next_sample,
+                          unsigned grid, cudaStream_t stream, const EngineSettings& settings,
+                          const Field& field, const SampleDraws* draws, long long count,
+                          SampleResult* results) {
+  const int min_blocks_per_sm = tuning.min_blocks_per_sm;
+  if (tuning.refill_lanes && settings.propagation.integrator == IntegratorKind::kDopri5) {
+    launch_refill(next_sample, stream, settings, field, draws, count, results);
+  } else if (settings.propagation.integrator == IntegratorKind::kRk4) {
     launch_with_budget<IntegratorKind::kRk4>(min_blocks_per_sm, grid, stream, settings, field,
                                              draws, count, results);
   } else {
@@ -109,6 +157,7 @@ struct BatchSlot {
   DeviceBuffer<SampleResult> results;
   DeviceBuffer<SampleDraws> draws;
   DeviceBuffer<unsigned long long> counts;
+  DeviceBuffer<unsigned long long> next_sample;  // the refilling kernel's sample counter
   PinnedBuffer<SampleResult> host_results;
   PinnedBuffer<SampleDraws> host_draws;
   PinnedBuffer<unsigned long long> host_counts;
@@ -120,6 +169,7 @@ struct BatchSlot {
       EGLIDER_CUDA_CHECK(cudaStreamCreateWithFlags(&st, cudaStreamNonBlocking));
       stream.reset(st);
       counts = device_alloc<unsigned long long>(kSampleOutcomeCount);
+      next_sample = device_alloc<unsigned long long>(1);
       host_counts = pinned_alloc<unsigned long long>(kSampleOutcomeCount);
     }
     if (n <= capacity)
@@ -194,17 +244,17 @@ void GpuEngine::launch(long long first, long long count) {
   const unsigned grid = static_cast<unsigned>((count + block - 1) / block);
   draw_kernel<<<grid, block, 0, stream>>>(s.plan.get(), first, count, slot.draws.get());
   EGLIDER_CUDA_CHECK(cudaGetLastError());
-  const int budget = s.tuning.min_blocks_per_sm;
+  unsigned long long* next = slot.next_sample.get();
   if (s.texture) {
-    launch_sample_kernel(budget, grid, stream, s.settings,
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings,
                          CellCachedTextureField{s.texture->sampler(), {}}, slot.draws.get(), count,
                          slot.results.get());
   } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
-    launch_sample_kernel(budget, grid, stream, s.settings, *uniform, slot.draws.get(), count,
-                         slot.results.get());
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, *uniform, slot.draws.get(),
+                         count, slot.results.get());
   } else {
-    launch_sample_kernel(budget, grid, stream, s.settings, NoField{}, slot.draws.get(), count,
-                         slot.results.get());
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, NoField{}, slot.draws.get(),
+                         count, slot.results.get());
   }
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   count_outcomes_kernel<<<grid, block, 0, stream>>>(slot.results.get(), count, slot.counts.get());

@@ -19,6 +19,9 @@ struct GpuEngineTuning {
   // 0: the compiler's register allocation; 3 or 4: at least that many blocks of 128 threads
   // resident per SM (registers capped at 170 or 128), for the gridded field's kernels.
   int min_blocks_per_sm = 0;
+  // dopri5: resident threads that take the next sample when theirs ends (one trial per
+  // iteration), instead of one thread per sample for the whole propagation.
+  bool refill_lanes = false;
 };
 
 // A finished batch, in page-locked host memory owned by the engine: valid until the batch after

@@ -81,12 +81,13 @@ done
 } >>"$log" 2>&1
 
 # The main sweeps. Each run of the largest N is calibrated to about 0.6 s (--target-seconds).
+# Ordered by what a short budget should keep: the pure-compute ceiling, the product engine
+# itself, divergence, the CPU peer, then the field paths and the other peers.
 stage W1 40 --only W1
-stage W2 130 --only W2
+stage engine 60 --only engine --repeats 3
 stage W3 50 --only W3
-stage W4 35 --only W4
-stage engine 35 --only engine
 stage cpu 35 --only cpu
+stage W2 130 --only W2
 stage odeint 50 --only odeint
 
 # The Python peer: vmap'd JAX RK4 and diffrax Dopri5 on W1's right-hand side (bench/peers/).
@@ -104,6 +105,7 @@ else
   note "JAX not importable: no Python peer"
   skip_line W1 "*" jax "JAX not importable"
 fi
+stage W4 35 --only W4
 
 # Static SASS of the bench kernels (FP64 and local-memory instruction counts, registers, stack).
 if command -v cuobjdump >/dev/null 2>&1 && [ "$(limit_for 40)" -gt 0 ]; then

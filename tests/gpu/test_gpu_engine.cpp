@@ -55,9 +55,6 @@ TEST_CASE("GPU campaign backend reproduces the CPU backend on the default campai
   CHECK(differences[differences.size() / 2] < 1e-6);
 }
 
-}  // namespace
-}  // namespace eglider
-
 // GpuEngineTuning changes speed, never results: the refilling dopri5 kernel and the
 // register-capped kernels against the default one, every sample's fields bit for bit, on a
 // campaign whose samples end in different ways at different times.
@@ -101,3 +98,6 @@ TEST_CASE("GPU engine tunings give bit-identical results", "[gpu]") {
     CHECK(counts == reference_counts);
   }
 }
+
+}  // namespace
+}  // namespace eglider

@@ -19,9 +19,10 @@ set(layer_rules
     "host/engine|kernels kernels/gpu host/base fields host/model"
     "analysis|kernels kernels/gpu host/base fields host/model host/engine"
     "host/outputs|kernels kernels/gpu host/base fields host/model host/engine analysis"
+    "host/campaign|kernels kernels/gpu host/base fields host/model host/engine analysis host/outputs"
     "analysis/report/plot|"
     "analysis/report|kernels kernels/gpu host/base fields host/model host/engine analysis host/outputs analysis/report/plot"
-    "host/cli|kernels kernels/gpu host/base fields host/model host/engine analysis host/outputs analysis/report/plot analysis/report")
+    "host/cli|kernels kernels/gpu host/base fields host/model host/engine analysis host/outputs host/campaign analysis/report/plot analysis/report")
 set(generated_headers "build_info.h|host/base" "default_campaign.h|host/model")
 
 set(layers "")

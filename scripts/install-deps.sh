@@ -15,6 +15,7 @@ packages=(
   libfmt-dev
   libpng-dev zlib1g-dev libxml2-utils
   libboost-dev
+  openmpi-bin libopenmpi-dev  # MPI campaigns over ranks and nodes (docs/scaling.md)
   clang-14 libfuzzer-14-dev  # the fuzz targets' smoke run in `make test` (docs/fuzzing.md)
 )
 # --browser: also Debian's chromium, for the real-browser test of the HTML report

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include "host/base/errors.h"
 
@@ -101,8 +102,49 @@ Handle open_file_read(const std::string& path) {
   require(std::ifstream(path).good(), "cannot open '" + path + "'");
   require(H5Fis_hdf5(path.c_str()) > 0, "'" + path + "' is not an HDF5 file");
   Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) {
+    // A 1.10-format file left open for write by a killed writer: SWMR read ignores that mark.
+    file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT), H5Fclose);
+  }
   require(file.valid(), "cannot open HDF5 file '" + path + "' (truncated or damaged?)");
   return file;
+}
+
+namespace {
+
+Handle streamed_file_access() {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  check_write(H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110),
+              "choose the HDF5 1.10 file format");
+  return fapl;
+}
+
+}  // namespace
+
+Handle create_streamed_file(const std::string& path) {
+  silence_library_errors();
+  const Handle fapl = streamed_file_access();
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose);
+  if (!file.valid())
+    throw InputError("cannot create HDF5 file '" + path + "'");
+  return file;
+}
+
+Handle open_streamed_file_update(const std::string& path) {
+  silence_library_errors();
+  const Handle fapl = streamed_file_access();
+  // The library's own switch behind `h5clear -s`: clears the "open for write" mark a killed
+  // writer leaves in a 1.10 superblock.
+  hbool_t clear_status_flags = 1;
+  H5Pset(fapl, "clear_status_flags", &clear_status_flags);
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
+  if (!file.valid())
+    throw std::runtime_error("cannot reopen '" + path + "' for writing");
+  return file;
+}
+
+void flush(hid_t file) {
+  check_write(H5Fflush(file, H5F_SCOPE_LOCAL), "flush the file");
 }
 
 Handle create_file(const std::string& path) {
@@ -312,6 +354,103 @@ Handle write_int_dataset(hid_t location, const std::string& name, const std::vec
   check_write(d.valid() ? H5Dwrite(d, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : -1,
               "write dataset '" + name + "'");
   return d;
+}
+
+Handle create_row_dataset(hid_t location, const std::string& name, hid_t type, hsize_t rows,
+                          hsize_t columns, hsize_t chunk_rows) {
+  const int rank = columns == 1 ? 1 : 2;
+  const hsize_t dims[2] = {rows, columns};
+  const hsize_t chunk[2] = {std::max<hsize_t>(1, std::min(rows, chunk_rows)), columns};
+  Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
+  Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_chunk(plist, rank, chunk);
+  H5Pset_deflate(plist, 4);
+  // No chunk cache: every chunk goes to the file when it is written, never later.
+  Handle access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
+  H5Pset_chunk_cache(access, 0, 0, 1.0);
+  Handle d(H5Dcreate2(location, name.c_str(), type, space, H5P_DEFAULT, plist, access), H5Dclose);
+  check_write(d.valid() ? 0 : -1, "create dataset '" + name + "'");
+  return d;
+}
+
+namespace {
+
+// The file and memory selections of rows [first, first + count) of `dataset`.
+std::pair<Handle, Handle> row_selection(hid_t dataset, hsize_t first, hsize_t count) {
+  Handle file_space(H5Dget_space(dataset), H5Sclose);
+  hsize_t dims[2] = {0, 1};
+  const int rank = H5Sget_simple_extent_dims(file_space, dims, nullptr);
+  const hsize_t start[2] = {first, 0};
+  const hsize_t size[2] = {count, rank == 2 ? dims[1] : 1};
+  H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, size, nullptr);
+  Handle memory_space(H5Screate_simple(rank, size, nullptr), H5Sclose);
+  return {std::move(file_space), std::move(memory_space)};
+}
+
+}  // namespace
+
+void write_rows(hid_t dataset, hid_t memory_type, hsize_t first, hsize_t count, const void* data) {
+  const auto [file_space, memory_space] = row_selection(dataset, first, count);
+  check_write(H5Dwrite(dataset, memory_type, memory_space, file_space, H5P_DEFAULT, data),
+              "write rows of '" + object_name(dataset) + "'");
+}
+
+void read_rows(hid_t dataset, hid_t memory_type, hsize_t first, hsize_t count, void* data) {
+  const auto [file_space, memory_space] = row_selection(dataset, first, count);
+  require(H5Dread(dataset, memory_type, memory_space, file_space, H5P_DEFAULT, data) >= 0,
+          "dataset '" + object_name(dataset) + "': cannot read (truncated file?)");
+}
+
+void set_double_attribute(hid_t object, const std::string& name, double value) {
+  if (!has_attribute(object, name)) {
+    write_double_attribute(object, name, value);
+    return;
+  }
+  Handle a(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  check_write(a.valid() ? H5Awrite(a, H5T_NATIVE_DOUBLE, &value) : -1,
+              "write attribute '" + name + "'");
+}
+
+void set_string_attribute(hid_t object, const std::string& name, const std::string& value) {
+  if (has_attribute(object, name))
+    check_write(H5Adelete(object, name.c_str()), "replace attribute '" + name + "'");
+  write_string_attribute(object, name, value);
+}
+
+void copy_attributes(hid_t from, hid_t to) {
+  H5O_info_t info;
+  check_write(H5Oget_info(from, &info), "list the attributes of '" + object_name(from) + "'");
+  for (hsize_t i = 0; i < info.num_attrs; ++i) {
+    Handle a(H5Aopen_by_idx(from, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT),
+             H5Aclose);
+    const ssize_t length = H5Aget_name(a, 0, nullptr);
+    std::string name(static_cast<size_t>(std::max<ssize_t>(length, 0)) + 1, '\0');
+    H5Aget_name(a, name.size(), name.data());
+    name.resize(static_cast<size_t>(std::max<ssize_t>(length, 0)));
+    Handle type(H5Aget_type(a), H5Tclose);
+    Handle memory_type(H5Tget_native_type(type, H5T_DIR_ASCEND), H5Tclose);
+    Handle space(H5Aget_space(a), H5Sclose);
+    std::vector<char> data(H5Tget_size(memory_type) *
+                           static_cast<size_t>(H5Sget_simple_extent_npoints(space)));
+    check_write(H5Aread(a, memory_type, data.data()), "read attribute '" + name + "'");
+    if (has_attribute(to, name))
+      H5Adelete(to, name.c_str());
+    Handle copy(H5Acreate2(to, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    const herr_t written = copy.valid() ? H5Awrite(copy, memory_type, data.data()) : -1;
+    if (H5Tdetect_class(memory_type, H5T_VLEN) > 0 || H5Tis_variable_str(memory_type) > 0)
+      H5Dvlen_reclaim(memory_type, space, H5P_DEFAULT, data.data());
+    check_write(written, "copy attribute '" + name + "'");
+  }
+}
+
+void copy_object(hid_t from, const std::string& name, hid_t to) {
+  check_write(H5Ocopy(from, name.c_str(), to, name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+              "copy '" + name + "'");
+}
+
+void remove_link(hid_t location, const std::string& name) {
+  if (H5Lexists(location, name.c_str(), H5P_DEFAULT) > 0)
+    check_write(H5Ldelete(location, name.c_str(), H5P_DEFAULT), "remove '" + name + "'");
 }
 
 void attach_dimension_scale(hid_t dataset, hid_t scale, const std::string& name, unsigned axis) {

@@ -31,8 +31,19 @@ class Handle {
 // Turns off HDF5's own error-stack printing; eglider reports errors itself.
 void silence_library_errors();
 
-Handle open_file_read(const std::string& path);  // InputError if missing or not HDF5
-Handle create_file(const std::string& path);     // truncates; std::runtime_error on failure
+// InputError if missing or not HDF5. A file whose writer was killed while it was open (its
+// superblock still says "open for write") is opened too, read-only: the streamed results file
+// is valid at every commit, and this is how resume and eglider report see that.
+Handle open_file_read(const std::string& path);
+// A file for streamed writing (HDF5 1.10 format): datasets of fixed shape are indexed by a fixed
+// array, so writing a chunk never restructures what earlier chunks committed.
+Handle create_streamed_file(const std::string& path);
+// Reopens a streamed file for writing, also after a kill -9 left its superblock marked open for
+// write (what `h5clear -s` does); std::runtime_error when it cannot.
+Handle open_streamed_file_update(const std::string& path);
+// Writes what HDF5 holds in memory to the file, so the file on disk is consistent now.
+void flush(hid_t file);
+Handle create_file(const std::string& path);  // truncates; std::runtime_error on failure
 // A file just written (still at its .partial path), reopened to add to it; std::runtime_error
 // when it cannot be opened for writing.
 Handle open_file_update(const std::string& path);
@@ -67,6 +78,24 @@ Handle write_double_dataset(hid_t location, const std::string& name,
                             const std::vector<hsize_t>& dims, const double* data);
 Handle write_int_dataset(hid_t location, const std::string& name, const std::vector<hsize_t>& dims,
                          const int* data);
+// A fixed-shape dataset of `rows` x `columns` (columns 1: one-dimensional) written in row
+// ranges, compressed in chunks of `chunk_rows` rows; `type` is H5T_IEEE_F64LE or H5T_STD_I32LE.
+Handle create_row_dataset(hid_t location, const std::string& name, hid_t type, hsize_t rows,
+                          hsize_t columns, hsize_t chunk_rows);
+// Rows [first, first + count) of a dataset made by create_row_dataset (or any [rows] or
+// [rows, columns] dataset), in memory type H5T_NATIVE_DOUBLE or H5T_NATIVE_INT.
+void write_rows(hid_t dataset, hid_t memory_type, hsize_t first, hsize_t count, const void* data);
+void read_rows(hid_t dataset, hid_t memory_type, hsize_t first, hsize_t count, void* data);
+// Creates the attribute or overwrites it in place: what a resumed or repeated step writes.
+void set_double_attribute(hid_t object, const std::string& name, double value);
+void set_string_attribute(hid_t object, const std::string& name, const std::string& value);
+// Copies every attribute of `from` onto `to`, replacing attributes of the same name.
+void copy_attributes(hid_t from, hid_t to);
+// Copies the object `name` (a group with all it holds, or a dataset) from one file to another.
+void copy_object(hid_t from, const std::string& name, hid_t to);
+// Removes the link when present, so a repeated final step can write the object again.
+void remove_link(hid_t location, const std::string& name);
+
 // Marks `scale` as a dimension scale called `name` and attaches it to axis `axis` of `dataset`.
 void attach_dimension_scale(hid_t dataset, hid_t scale, const std::string& name, unsigned axis);
 

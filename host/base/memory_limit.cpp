@@ -1,5 +1,8 @@
 #include "host/base/memory_limit.h"
 
+#include <fstream>
+#include <string>
+
 #include <unistd.h>
 
 #include <cmath>
@@ -71,6 +74,15 @@ void require_memory(const std::string& what, double bytes) {
       "{} needs {:.0f} bytes ({:.3g} GiB), more than the memory limit of {} bytes ({:.3g} GiB; "
       "set it with --max-memory)",
       what, bytes, gib(bytes), limit, gib(static_cast<double>(limit))));
+}
+
+std::uint64_t peak_resident_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmHWM:", 0) == 0)
+      return std::stoull(line.substr(6)) * 1024;  // "VmHWM:   123456 kB"
+  }
+  return 0;
 }
 
 }  // namespace eglider

@@ -20,4 +20,8 @@ std::uint64_t parse_memory_size(const std::string& option, const std::string& te
 // with --max-memory)" when `bytes` exceeds memory_limit_bytes().
 void require_memory(const std::string& what, double bytes);
 
+// The peak resident memory of this process so far (VmHWM of /proc/self/status), 0 where the
+// system does not say.
+std::uint64_t peak_resident_bytes();
+
 }  // namespace eglider

@@ -1,7 +1,7 @@
 # The eglider command: each subcommand parses its options, calls one library function, prints.
 file(GLOB EGLIDER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM EGLIDER_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-eglider_add_layer(eglider_cli SOURCES ${EGLIDER_CLI_SOURCES} PUBLIC eglider_report CLI11::CLI11)
+eglider_add_layer(eglider_cli SOURCES ${EGLIDER_CLI_SOURCES} PUBLIC eglider_report eglider_campaign CLI11::CLI11)
 
 add_executable(eglider main.cpp)
 target_link_libraries(eglider PRIVATE eglider_cli)

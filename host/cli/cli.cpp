@@ -12,10 +12,12 @@
 #include "host/base/errors.h"
 #include "host/base/memory_limit.h"
 #include "host/base/shell_quote.h"
+#include "host/campaign/ranks.h"
 #include "host/cli/compare_command.h"
 #include "host/cli/equilibria_command.h"
 #include "host/cli/field_command.h"
 #include "host/cli/hover_command.h"
+#include "host/cli/merge_command.h"
 #include "host/cli/propagate_command.h"
 #include "host/cli/report_command.h"
 #include "host/cli/run_command.h"
@@ -78,8 +80,10 @@ int run_cli(int argc, char** argv) {
   add_zvc_command(app, zvc);
   ReportOptions report;
   add_report_command(app, report);
+  MergeOptions merge;
+  add_merge_command(app, merge);
   // Results files record how they were made, so a report can show the command to rerun.
-  run.command_line = compare.command_line = quoted_command_line(argc, argv);
+  run.command_line = compare.command_line = merge.command_line = quoted_command_line(argc, argv);
   if (const auto message = unknown_command_message(app, argc, argv)) {
     std::cerr << "eglider: error: " << *message << '\n';
     return kExitBadInput;
@@ -112,11 +116,16 @@ int run_cli(int argc, char** argv) {
       return run_zvc_command(zvc);
     if (app.got_subcommand("report"))
       return run_report_command(report);
+    if (app.got_subcommand("merge"))
+      return run_merge_command(merge);
   } catch (const InputError& e) {
-    std::cerr << "eglider: error: " << e.what() << '\n';
+    // Under mpirun every rank fails alike (Ranks::on_root); rank 0 alone says why.
+    if (launched_rank() == 0)
+      std::cerr << "eglider: error: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "eglider: runtime failure: " << e.what() << '\n';
+    if (launched_rank() == 0)
+      std::cerr << "eglider: runtime failure: " << e.what() << '\n';
     return kExitRuntimeFailure;
   }
   return kExitBadInput;

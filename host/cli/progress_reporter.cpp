@@ -13,6 +13,12 @@ ProgressReporter::ProgressReporter(long long total, bool quiet)
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {}
 
+void ProgressReporter::restart(long long total) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  total_ = total;
+  start_ = last_print_ = std::chrono::steady_clock::now();
+}
+
 void ProgressReporter::update(long long done) {
   if (quiet_)
     return;

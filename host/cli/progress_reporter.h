@@ -9,6 +9,8 @@ namespace eglider {
 class ProgressReporter {
  public:
   ProgressReporter(long long total, bool quiet);
+  // Starts over with `total` samples to go: a resumed run counts only what it runs itself.
+  void restart(long long total);
   void update(long long done);
   void finish();
 

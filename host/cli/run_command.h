@@ -17,8 +17,11 @@ struct RunOptions {
   long long trajectory_every = 10;
   bool json = false;
   bool quiet = false;
-  bool no_report = false;    // --no-report: results file only
-  std::string command_line;  // argv, shell-quoted: recorded in the results file
+  bool no_report = false;       // --no-report: results file only
+  bool resume = false;          // --resume: go on from the last chunk committed to --out
+  std::string shard;            // --shard I/N; empty: all samples
+  long long chunk_samples = 0;  // --chunk-samples; 0: the default
+  std::string command_line;     // argv, shell-quoted: recorded in the results file
 };
 
 void add_run_command(CLI::App& app, RunOptions& options);

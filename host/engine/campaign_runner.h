@@ -30,8 +30,8 @@ struct RunRequest {
   BackendChoice backend = BackendChoice::kAuto;
   long long samples = 0;
   unsigned long long seed = 1;
-  int threads = 0;  // CPU backend; 0: all cores
-  long long batch_size = 1 << 20;
+  int threads = 0;                 // CPU backend; 0: all cores
+  long long batch_size = 1 << 20;  // samples per GPU launch of run_campaign
   TextureMode texture_mode = TextureMode::kPrecise;
   long long trajectory_samples = 0;  // record the first K samples' trajectories
   long long trajectory_every = 10;   // every k-th accepted step
@@ -45,13 +45,15 @@ struct CampaignRun {
   std::vector<SampleTrajectory> trajectories;
 };
 
-// Host memory one run holds for `samples`: every sample's result and draws until the results
-// file is written, and the same again while its columns are copied out for HDF5.
+// Host memory of a run held in memory (a basin campaign, eglider compare) for `samples`: every
+// sample's result and draws, and the same again while its columns are copied out for HDF5.
+// A streamed eglider run is bounded by its chunk instead (host/campaign/run_memory.h).
 constexpr double campaign_run_host_bytes(long long samples) {
   return 2.0 * static_cast<double>(samples) * (sizeof(SampleResult) + sizeof(SampleDraws));
 }
 
-// Throws InputError when the GPU backend is asked for and is not available.
+// All samples in memory at once (basin campaigns, eglider compare). Throws InputError when the
+// GPU backend is asked for and is not available.
 CampaignRun run_campaign(const CampaignSettings& settings, const RunRequest& request,
                          const ProgressCallback& progress);
 

@@ -1,8 +1,13 @@
 #include "host/outputs/results_file.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
+#include "build_info.h"
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
@@ -22,66 +27,73 @@ std::string file_text(const std::string& path) {
   return text.str();
 }
 
-template <class Get>
-void write_scalar_series(hid_t group, const char* name, const SampleOutputs& o, const char* units,
-                         const char* long_name, Get get) {
-  std::vector<double> values(o.results.size());
-  for (size_t i = 0; i < values.size(); ++i)
-    values[i] = get(o.results[i]);
-  h5::Handle d = h5::write_double_dataset(group, name, {values.size()}, values.data());
-  h5::write_string_attribute(d, "units", units);
-  h5::write_string_attribute(d, "long_name", long_name);
-}
-
-template <class Get>
-void write_vector_series(hid_t group, const char* name, const SampleOutputs& o, const char* units,
-                         const char* long_name, Get get) {
-  std::vector<double> values(3 * o.results.size());
-  for (size_t i = 0; i < o.results.size(); ++i) {
-    const Vec3 v = get(o.results[i]);
-    values[3 * i] = v.x;
-    values[3 * i + 1] = v.y;
-    values[3 * i + 2] = v.z;
-  }
-  h5::Handle d = h5::write_double_dataset(group, name, {o.results.size(), 3}, values.data());
-  h5::write_string_attribute(d, "units", units);
-  h5::write_string_attribute(d, "long_name", long_name);
-  h5::write_string_attribute(d, "frame", "RIC");
-}
-
 // Units of each dispersion target, in the order of DispersionTargetId.
 constexpr const char* kTargetUnits[kDispersionTargetCount] = {
     "m", "m s-1", "C", "C kg-1", "kg", "m", "1", "1", "1", "1", "AU", "degree"};
 
-void write_parameters(hid_t samples, const SampleOutputs& o) {
-  h5::Handle params = h5::create_group(samples, "params");
-  const auto& targets = dispersion_targets();
-  for (int id = 0; id < static_cast<int>(targets.size()); ++id) {
-    const DispersionTarget& target = targets[id];
-    const unsigned bit = dispersion_bit(static_cast<DispersionTargetId>(id));
-    if (o.draws.empty() || !(o.draws[0].dispersed_mask & bit))
-      continue;
-    const size_t n = o.draws.size();
-    const size_t dim = static_cast<size_t>(target.dimension);
-    std::vector<double> values(n * dim);
-    for (size_t i = 0; i < n; ++i)
-      for (size_t c = 0; c < dim; ++c)
-        values[i * dim + c] = o.draws[i].value[id][c];
-    std::vector<hsize_t> dims = {n};
-    if (dim == 3)
-      dims.push_back(3);
-    // Dots do not nest groups: "initial.position" -> "initial_position".
-    std::string name(target.name);
-    for (char& ch : name)
-      ch = ch == '.' ? '_' : ch;
-    h5::Handle d = h5::write_double_dataset(params, name, dims, values.data());
-    h5::write_string_attribute(d, "units", kTargetUnits[id]);
-    h5::write_string_attribute(d, "target", std::string(target.name));
-    h5::write_string_attribute(d, "long_name", "value applied to each sample");
+// One per-sample quantity of SampleResult: its dataset, units and meaning.
+struct ResultColumn {
+  const char* name;
+  int columns;
+  const char* units;
+  const char* long_name;
+};
+constexpr ResultColumn kResultColumns[] = {
+    {"outcome", 1, "1", ""},
+    {"hold_time", 1, "s", "first exit from the hold sphere (censored)"},
+    {"min_altitude", 1, "m", "minimum altitude above the body"},
+    {"max_excursion", 1, "m", "maximum distance from the hold centre"},
+    {"t_final", 1, "s", "end time of the trajectory"},
+    {"final_position", 3, "m", "final position"},
+    {"final_velocity", 3, "m s-1", "final velocity"},
+};
+
+// Column `c` of sample `r`'s result as doubles (c indexes kResultColumns, outcome excluded).
+void result_values(const SampleResult& r, int c, double* out) {
+  const auto vec = [out](const Vec3& v) {
+    out[0] = v.x;
+    out[1] = v.y;
+    out[2] = v.z;
+  };
+  switch (c) {
+    case 1:
+      out[0] = r.hold_time_s;
+      break;
+    case 2:
+      out[0] = r.min_altitude_m;
+      break;
+    case 3:
+      out[0] = r.max_excursion_m;
+      break;
+    case 4:
+      out[0] = r.t_final_s;
+      break;
+    case 5:
+      vec(r.final_position_m);
+      break;
+    default:
+      vec(r.final_velocity_m_s);
+      break;
   }
 }
 
+// Dots do not nest groups: "initial.position" -> "initial_position".
+std::string parameter_dataset_name(const DispersionTarget& target) {
+  std::string name(target.name);
+  for (char& ch : name)
+    ch = ch == '.' ? '_' : ch;
+  return name;
+}
+
+std::string outcome_names() {
+  std::string names;
+  for (int k = 0; k < kSampleOutcomeCount; ++k)
+    names += (k ? "," : "") + std::string(sample_outcome_name(static_cast<SampleOutcome>(k)));
+  return names;
+}
+
 void write_trajectories(hid_t file, const std::vector<SampleTrajectory>& trajectories) {
+  h5::remove_link(file, "trajectories");
   if (trajectories.empty())
     return;
   h5::Handle group = h5::create_group(file, "trajectories");
@@ -102,20 +114,60 @@ void write_trajectories(hid_t file, const std::vector<SampleTrajectory>& traject
   }
 }
 
+void write_counts(hid_t summary, long long samples, const OutcomeCounts& counts) {
+  h5::set_double_attribute(summary, "samples", static_cast<double>(samples));
+  for (int k = 0; k < kSampleOutcomeCount; ++k) {
+    h5::set_double_attribute(
+        summary, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k)),
+        static_cast<double>(counts[k]));
+  }
+}
+
+long long read_count(hid_t object, const char* name) {
+  return static_cast<long long>(h5::read_double_attribute(object, name));
+}
+
 }  // namespace
 
-h5::Handle create_results_file(const std::string& path, const CampaignSettings& settings,
-                               const FieldData* field, const SampleOutputs& o,
-                               const OutcomeSummary& summary, const RunInfo& run,
-                               const std::vector<SampleTrajectory>& trajectories) {
-  h5::Handle file = h5::create_file(path);
+std::string campaign_hash(const CampaignSettings& settings, const FieldData* field) {
+  nlohmann::json resolved = campaign_to_json(settings);
+  resolved.erase("source_path");
+  const std::string text = resolved.dump() + describe_field(settings.field, field).dump();
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", hash);
+}
+
+ResultsWriter ResultsWriter::create(const std::string& path, const CampaignSettings& settings,
+                                    const FieldData* field, const ResultsIdentity& identity,
+                                    const RunInfo& run, long long chunk_rows) {
+  ResultsWriter w;
+  w.file_ = h5::create_streamed_file(path);
+  w.first_sample_ = identity.first_sample;
+  w.sample_count_ = identity.sample_count;
+  w.chunk_rows_ = chunk_rows;
+  const hid_t file = w.file_;
   write_output_header(file, kResultsFormat, kResultsFormatVersion);
-  h5::write_string_attribute(file, "seed", std::to_string(run.seed));
+  h5::write_string_attribute(file, "seed", std::to_string(identity.seed));
   h5::write_string_attribute(file, "backend", run.backend);
   h5::write_string_attribute(file, "device", run.device);
   const nlohmann::ordered_json field_json = describe_field(settings.field, field);
   h5::write_double_attribute(file, "field_synthetic", field_json.value("synthetic", false));
   h5::write_string_attribute(file, "field", field_json.dump());
+  h5::write_string_attribute(file, "campaign_hash", identity.campaign_hash);
+  h5::write_double_attribute(file, "campaign_samples",
+                             static_cast<double>(identity.campaign_samples));
+  h5::write_double_attribute(file, "first_sample", static_cast<double>(identity.first_sample));
+  h5::write_double_attribute(file, "sample_count", static_cast<double>(identity.sample_count));
+  h5::write_double_attribute(file, "shard_index", identity.shard_index);
+  h5::write_double_attribute(file, "shard_count", identity.shard_count);
+  h5::write_double_attribute(file, "chunk_rows", static_cast<double>(chunk_rows));
+  h5::write_double_attribute(file, "chunk_samples", static_cast<double>(identity.chunk_samples));
+  h5::write_double_attribute(file, "complete", 0.0);
+  h5::write_double_attribute(file, "committed_samples", 0.0);
 
   h5::Handle campaign = h5::create_group(file, "campaign");
   h5::write_string_attribute(
@@ -125,44 +177,179 @@ h5::Handle create_results_file(const std::string& path, const CampaignSettings& 
   h5::write_string_attribute(campaign, "source_path", settings.source_path);
   h5::write_string_attribute(campaign, "source_toml", file_text(settings.source_path));
 
-  h5::Handle samples = h5::create_group(file, "samples");
-  std::vector<int> outcome(o.results.size());
-  for (size_t i = 0; i < outcome.size(); ++i)
-    outcome[i] = static_cast<int>(o.results[i].outcome);
-  h5::Handle outcome_set =
-      h5::write_int_dataset(samples, "outcome", {outcome.size()}, outcome.data());
-  std::string names;
-  for (int k = 0; k < kSampleOutcomeCount; ++k)
-    names += (k ? "," : "") + std::string(sample_outcome_name(static_cast<SampleOutcome>(k)));
-  h5::write_string_attribute(outcome_set, "names", names);
-  h5::write_string_attribute(outcome_set, "units", "1");
-  write_scalar_series(samples, "hold_time", o, "s", "first exit from the hold sphere (censored)",
-                      [](const SampleResult& r) { return r.hold_time_s; });
-  write_scalar_series(samples, "min_altitude", o, "m", "minimum altitude above the body",
-                      [](const SampleResult& r) { return r.min_altitude_m; });
-  write_scalar_series(samples, "max_excursion", o, "m", "maximum distance from the hold centre",
-                      [](const SampleResult& r) { return r.max_excursion_m; });
-  write_scalar_series(samples, "t_final", o, "s", "end time of the trajectory",
-                      [](const SampleResult& r) { return r.t_final_s; });
-  write_vector_series(samples, "final_position", o, "m", "final position",
-                      [](const SampleResult& r) { return r.final_position_m; });
-  write_vector_series(samples, "final_velocity", o, "m s-1", "final velocity",
-                      [](const SampleResult& r) { return r.final_velocity_m_s; });
-  write_parameters(samples, o);
+  w.samples_ = h5::create_group(file, "samples");
+  w.summary_ = h5::create_group(file, "summary");
+  write_counts(w.summary_, 0, OutcomeCounts{});
+  h5::write_double_attribute(w.summary_, "runtime_s", 0.0);
+  h5::flush(file);
+  return w;
+}
 
-  h5::Handle summary_group = h5::create_group(file, "summary");
-  h5::write_double_attribute(summary_group, "samples", static_cast<double>(summary.samples));
-  for (int k = 0; k < kSampleOutcomeCount; ++k) {
-    h5::write_double_attribute(
-        summary_group, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k)),
-        static_cast<double>(summary.counts[k]));
+ResultsWriter ResultsWriter::reopen(const std::string& path) {
+  ResultsWriter w;
+  w.file_ = h5::open_streamed_file_update(path);
+  const hid_t file = w.file_;
+  w.first_sample_ = read_count(file, "first_sample");
+  w.sample_count_ = read_count(file, "sample_count");
+  w.chunk_rows_ = read_count(file, "chunk_rows");
+  w.committed_ = read_count(file, "committed_samples");
+  w.samples_ = h5::open_group(file, "samples");
+  w.summary_ = h5::open_group(file, "summary");
+  w.earlier_runtime_s_ = h5::read_double_attribute(w.summary_, "runtime_s");
+  if (h5::link_exists(w.samples_, "outcome"))
+    w.open_datasets();
+  return w;
+}
+
+void ResultsWriter::create_datasets(unsigned dispersed_mask) {
+  const hsize_t rows = static_cast<hsize_t>(sample_count_);
+  const hsize_t chunk = static_cast<hsize_t>(chunk_rows_);
+  for (const ResultColumn& c : kResultColumns) {
+    const hid_t type =
+        c.columns == 1 && std::string(c.name) == "outcome" ? H5T_STD_I32LE : H5T_IEEE_F64LE;
+    h5::Handle d = h5::create_row_dataset(samples_, c.name, type, rows, c.columns, chunk);
+    h5::write_string_attribute(d, "units", c.units);
+    if (type == H5T_STD_I32LE) {
+      h5::write_string_attribute(d, "names", outcome_names());
+    } else {
+      h5::write_string_attribute(d, "long_name", c.long_name);
+      if (c.columns == 3)
+        h5::write_string_attribute(d, "frame", "RIC");
+    }
   }
-  h5::write_double_attribute(summary_group, "hold_probability", summary.hold_probability.estimate);
-  h5::write_double_vector_attribute(summary_group, "hold_probability_ci95",
+  h5::Handle params = h5::create_group(samples_, "params");
+  const auto& targets = dispersion_targets();
+  for (int id = 0; id < static_cast<int>(targets.size()); ++id) {
+    if (!(dispersed_mask & dispersion_bit(static_cast<DispersionTargetId>(id))))
+      continue;
+    const DispersionTarget& target = targets[id];
+    h5::Handle d = h5::create_row_dataset(params, parameter_dataset_name(target), H5T_IEEE_F64LE,
+                                          rows, target.dimension, chunk);
+    h5::write_string_attribute(d, "units", kTargetUnits[id]);
+    h5::write_string_attribute(d, "target", std::string(target.name));
+    h5::write_string_attribute(d, "long_name", "value applied to each sample");
+  }
+  open_datasets();
+}
+
+void ResultsWriter::open_datasets() {
+  columns_.clear();
+  for (const ResultColumn& c : kResultColumns)
+    columns_.emplace_back(c.name, Column{h5::open_dataset(samples_, c.name), -1, c.columns});
+  const auto& targets = dispersion_targets();
+  for (int id = 0; id < static_cast<int>(targets.size()); ++id) {
+    const std::string name = "params/" + parameter_dataset_name(targets[id]);
+    if (h5::link_exists(samples_, name))
+      columns_.emplace_back(name,
+                            Column{h5::open_dataset(samples_, name), id, targets[id].dimension});
+  }
+}
+
+void ResultsWriter::write_samples(long long first, const SampleOutputs& chunk) {
+  const long long count = static_cast<long long>(chunk.results.size());
+  if (count == 0)
+    return;
+  if (first < first_sample_ || first + count > first_sample_ + sample_count_) {
+    throw std::logic_error(fmt::format("samples [{}, {}) outside the file's [{}, {})", first,
+                                       first + count, first_sample_,
+                                       first_sample_ + sample_count_));
+  }
+  if (columns_.empty())
+    create_datasets(chunk.draws[0].dispersed_mask);
+  const hsize_t row = static_cast<hsize_t>(first - first_sample_);
+  for (size_t c = 0; c < columns_.size(); ++c) {
+    const Column& column = columns_[c].second;
+    buffer_.resize(static_cast<size_t>(count * column.columns));
+    if (c == 0) {
+      // Outcome codes as int32, packed into the same buffer.
+      int* codes = reinterpret_cast<int*>(buffer_.data());
+      for (long long i = 0; i < count; ++i)
+        codes[i] = static_cast<int>(chunk.results[i].outcome);
+      h5::write_rows(column.dataset, H5T_NATIVE_INT, row, count, codes);
+      continue;
+    }
+    for (long long i = 0; i < count; ++i) {
+      double* out = buffer_.data() + i * column.columns;
+      if (column.target < 0) {
+        result_values(chunk.results[i], static_cast<int>(c), out);
+      } else {
+        for (int k = 0; k < column.columns; ++k)
+          out[k] = chunk.draws[i].value[column.target][k];
+      }
+    }
+    h5::write_rows(column.dataset, H5T_NATIVE_DOUBLE, row, count, buffer_.data());
+  }
+}
+
+void ResultsWriter::commit(long long committed, const OutcomeCounts& counts, double runtime_s,
+                           const std::function<void()>& between_flushes) {
+  h5::flush(file_);
+  if (between_flushes)
+    between_flushes();
+  write_counts(summary_, committed, counts);
+  h5::set_double_attribute(summary_, "runtime_s", earlier_runtime_s_ + runtime_s);
+  h5::set_double_attribute(file_, "committed_samples", static_cast<double>(committed));
+  h5::flush(file_);
+  committed_ = committed;
+}
+
+OutcomeCounts ResultsWriter::committed_counts() const {
+  OutcomeCounts counts{};
+  if (columns_.empty())
+    return counts;
+  const hid_t outcome = columns_[0].second.dataset;
+  std::vector<int> codes;
+  for (long long row = 0; row < committed_; row += chunk_rows_) {
+    const long long n = std::min(chunk_rows_, committed_ - row);
+    codes.resize(static_cast<size_t>(n));
+    h5::read_rows(outcome, H5T_NATIVE_INT, row, n, codes.data());
+    for (int code : codes) {
+      if (code < 0 || code >= kSampleOutcomeCount)
+        throw InputError(fmt::format("/samples/outcome: code {} has no name", code));
+      ++counts[code];
+    }
+  }
+  return counts;
+}
+
+h5::Handle ResultsWriter::finish(const OutcomeSummary& summary, double runtime_s,
+                                 const std::vector<SampleTrajectory>& trajectories,
+                                 const std::string& command_line) {
+  if (columns_.empty())
+    throw std::logic_error("results file finished without samples");
+  write_counts(summary_, summary.samples, summary.counts);
+  h5::set_double_attribute(summary_, "hold_probability", summary.hold_probability.estimate);
+  if (h5::has_attribute(summary_, "hold_probability_ci95"))
+    H5Adelete(summary_, "hold_probability_ci95");
+  h5::write_double_vector_attribute(summary_, "hold_probability_ci95",
                                     {summary.hold_probability.low, summary.hold_probability.high});
-  h5::write_double_attribute(summary_group, "runtime_s", run.runtime_s);
-  write_trajectories(file, trajectories);
-  return file;
+  h5::set_double_attribute(summary_, "runtime_s", earlier_runtime_s_ + runtime_s);
+  write_trajectories(file_, trajectories);
+  if (!command_line.empty())
+    h5::set_string_attribute(file_, "command_line", command_line);
+  h5::flush(file_);
+  h5::set_double_attribute(file_, "committed_samples", static_cast<double>(sample_count_));
+  h5::set_double_attribute(file_, "complete", 1.0);
+  h5::flush(file_);
+  committed_ = sample_count_;
+  return std::move(file_);
+}
+
+h5::Handle create_results_file(const std::string& path, const CampaignSettings& settings,
+                               const FieldData* field, const SampleOutputs& o,
+                               const OutcomeSummary& summary, const RunInfo& run,
+                               const std::vector<SampleTrajectory>& trajectories,
+                               const std::string& command_line) {
+  ResultsIdentity identity;
+  identity.campaign_hash = campaign_hash(settings, field);
+  identity.seed = run.seed;
+  identity.campaign_samples = static_cast<long long>(o.results.size());
+  identity.sample_count = identity.campaign_samples;
+  identity.eglider_version = build_info::kVersion;
+  ResultsWriter writer =
+      ResultsWriter::create(path, settings, field, identity, run, kResultsChunkRows);
+  writer.write_samples(0, o);
+  return writer.finish(summary, run.runtime_s, trajectories, command_line);
 }
 
 void write_results_file(const std::string& path, const CampaignSettings& settings,

@@ -147,7 +147,36 @@ std::string CampaignResults::campaign_name() const {
   return "unnamed campaign";
 }
 
-void require_results_file(const std::string& path) {
+ResultsFileState read_results_state(const std::string& path) {
+  h5::Handle file = h5::open_file_read(path);
+  const auto number = [&](const char* name, double otherwise) {
+    return h5::has_attribute(file, name) ? h5::read_double_attribute(file, name) : otherwise;
+  };
+  ResultsFileState state;
+  try {
+    ResultsIdentity& id = state.identity;
+    id.campaign_hash = optional_string(file, "campaign_hash");
+    id.seed = std::stoull(h5::read_string_attribute(file, "seed"));
+    id.eglider_version = h5::read_string_attribute(file, "eglider_version");
+    const double samples = h5::read_double_attribute(h5::open_group(file, "summary"), "samples");
+    id.campaign_samples = static_cast<long long>(number("campaign_samples", samples));
+    id.first_sample = static_cast<long long>(number("first_sample", 0.0));
+    id.sample_count = static_cast<long long>(number("sample_count", samples));
+    state.complete = number("complete", 1.0) != 0.0;
+    state.committed_samples =
+        static_cast<long long>(number("committed_samples", static_cast<double>(id.sample_count)));
+    id.chunk_samples = static_cast<long long>(number("chunk_samples", 0.0));
+    id.shard_index = static_cast<int>(number("shard_index", 0.0));
+    id.shard_count = static_cast<int>(number("shard_count", 1.0));
+  } catch (const InputError& e) {
+    throw InputError("'" + path + "': " + e.what());
+  } catch (const std::exception&) {
+    throw InputError("'" + path + "': root attribute seed is not a number");
+  }
+  return state;
+}
+
+void require_results_file(const std::string& path, bool allow_incomplete) {
   h5::Handle file;
   try {
     file = h5::open_file_read(path);
@@ -172,6 +201,15 @@ void require_results_file(const std::string& path) {
   if (version != kResultsFormatVersion) {
     throw InputError(fmt::format("'{}': results format_version {:g}, this eglider reads version {}",
                                  path, version, kResultsFormatVersion));
+  }
+  if (allow_incomplete)
+    return;
+  const ResultsFileState state = read_results_state(path);
+  if (!state.complete) {
+    throw InputError(fmt::format(
+        "'{}': incomplete results ({} of {} samples committed): an interrupted run; finish it "
+        "with eglider run CAMPAIGN --out {} --resume",
+        path, state.committed_samples, state.identity.sample_count, path));
   }
 }
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "host/outputs/comparison_group.h"
+#include "host/outputs/results_file.h"
 
 namespace eglider {
 
@@ -51,9 +52,26 @@ struct CampaignResults {
 // The most samples a report reads (about 6 GB of per-sample data): beyond it, InputError.
 constexpr long long kMaxReportSamples = 100'000'000;
 
+// Host memory a report of `samples` needs: it reads every per-sample dataset whole and sorts
+// copies of some (docs/scaling.md gives the measurement behind the constants).
+constexpr double report_host_bytes(long long samples) {
+  return 64.0 * 1024 * 1024 + 400.0 * static_cast<double>(samples);
+}
+
+// Where a results file stands: which run wrote it and how far it got.
+struct ResultsFileState {
+  ResultsIdentity identity;
+  bool complete = true;  // files of eglider before streaming are complete
+  long long committed_samples = 0;
+};
+
 // InputError naming the file unless it is an HDF5 file whose root `format` is
-// "eglider-results"; the message says what the file is instead.
-void require_results_file(const std::string& path);
+// "eglider-results"; the message says what the file is instead. An incomplete file (a run
+// interrupted, or still running) is refused unless `allow_incomplete`.
+void require_results_file(const std::string& path, bool allow_incomplete = false);
+
+// The identity and progress of a results file (require_results_file first).
+ResultsFileState read_results_state(const std::string& path);
 
 // InputError naming the file and the object for anything missing or inconsistent.
 CampaignResults read_campaign_results(const std::string& path);

@@ -1,0 +1,33 @@
+#pragma once
+// The host memory a streamed eglider run needs at most, whatever its sample count
+// (docs/scaling.md states it per backend): what it is checked against (--max-memory) and what
+// --json prints as peak_host_bytes_estimate.
+#include "host/engine/sample_batch.h"
+
+namespace eglider {
+
+struct RunMemoryShape {
+  long long chunk_samples = 0;
+  bool gpu = false;
+  int ranks = 1;                     // MPI ranks of the job
+  long long trajectory_samples = 0;  // --trajectories: re-run in memory at the end
+};
+
+// The process itself: code, libraries, the HDF5 library's caches and compression buffers, the
+// threads' stacks. Measured VmHWM of a 64-sample run is about 20 MiB; this leaves room.
+inline constexpr double kProcessBaseBytes = 64.0 * 1024 * 1024;
+
+// Bytes of one sample held in memory: its result and its draws.
+inline constexpr double kSampleHostBytes = sizeof(SampleResult) + sizeof(SampleDraws);
+
+// Rank 0's bound (the largest of the job): one chunk being computed, on MPI one more received
+// from another rank, on the GPU one more staged for the device, one column of a chunk as it is
+// written, and the trajectories' samples; the field grid comes on top (the run holds it once).
+constexpr double streamed_run_host_bytes(const RunMemoryShape& shape) {
+  const double chunk = static_cast<double>(shape.chunk_samples);
+  const double chunks = 1.0 + (shape.ranks > 1 ? 1.0 : 0.0) + (shape.gpu ? 1.0 : 0.0);
+  return kProcessBaseBytes + chunks * chunk * kSampleHostBytes + chunk * 3 * sizeof(double) +
+         static_cast<double>(shape.trajectory_samples) * kSampleHostBytes;
+}
+
+}  // namespace eglider

@@ -63,6 +63,7 @@ if(EGLIDER_REPORT_HOST_TEST_SOURCES)
 endif()
 
 add_subdirectory(cli)
+add_subdirectory(scale)
 add_subdirectory(layers)
 add_subdirectory(browser)
 add_subdirectory(fuzz)

@@ -97,19 +97,6 @@ bool is_hdf5_file(const std::string& path) {
   return H5Fis_hdf5(path.c_str()) > 0;
 }
 
-Handle open_file_read(const std::string& path) {
-  silence_library_errors();
-  require(std::ifstream(path).good(), "cannot open '" + path + "'");
-  require(H5Fis_hdf5(path.c_str()) > 0, "'" + path + "' is not an HDF5 file");
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.valid()) {
-    // A 1.10-format file left open for write by a killed writer: SWMR read ignores that mark.
-    file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT), H5Fclose);
-  }
-  require(file.valid(), "cannot open HDF5 file '" + path + "' (truncated or damaged?)");
-  return file;
-}
-
 namespace {
 
 Handle streamed_file_access() {
@@ -119,7 +106,29 @@ Handle streamed_file_access() {
   return fapl;
 }
 
+// Opens for writing, clearing the "open for write" mark a killed writer leaves in a 1.10
+// superblock: the library's own switch behind `h5clear -s`. A live writer still holds its lock
+// on the file, so this cannot open a file that is being written.
+Handle open_clearing_status_flags(const std::string& path) {
+  const Handle fapl = streamed_file_access();
+  hbool_t clear_status_flags = 1;
+  H5Pset(fapl, "clear_status_flags", &clear_status_flags);
+  return Handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
+}
+
 }  // namespace
+
+Handle open_file_read(const std::string& path) {
+  silence_library_errors();
+  require(std::ifstream(path).good(), "cannot open '" + path + "'");
+  require(H5Fis_hdf5(path.c_str()) > 0, "'" + path + "' is not an HDF5 file");
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid())
+    file = open_clearing_status_flags(path);
+  require(file.valid(), "cannot open HDF5 file '" + path +
+                            "' (truncated, damaged, or being written by a running eglider?)");
+  return file;
+}
 
 Handle create_streamed_file(const std::string& path) {
   silence_library_errors();
@@ -132,12 +141,7 @@ Handle create_streamed_file(const std::string& path) {
 
 Handle open_streamed_file_update(const std::string& path) {
   silence_library_errors();
-  const Handle fapl = streamed_file_access();
-  // The library's own switch behind `h5clear -s`: clears the "open for write" mark a killed
-  // writer leaves in a 1.10 superblock.
-  hbool_t clear_status_flags = 1;
-  H5Pset(fapl, "clear_status_flags", &clear_status_flags);
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl), H5Fclose);
+  Handle file = open_clearing_status_flags(path);
   if (!file.valid())
     throw std::runtime_error("cannot reopen '" + path + "' for writing");
   return file;
@@ -364,7 +368,10 @@ Handle create_row_dataset(hid_t location, const std::string& name, hid_t type, h
   Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
   Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   H5Pset_chunk(plist, rank, chunk);
-  H5Pset_deflate(plist, 4);
+  // Byte shuffle, then the fastest deflate: per-sample doubles compress about as well as with
+  // deflate 4 alone at a third of the time, and compression is what limits a streamed run.
+  H5Pset_shuffle(plist);
+  H5Pset_deflate(plist, 1);
   // No chunk cache: every chunk goes to the file when it is written, never later.
   Handle access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
   H5Pset_chunk_cache(access, 0, 0, 1.0);

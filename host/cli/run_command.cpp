@@ -18,6 +18,7 @@
 #include "host/base/output_header.h"
 #include "host/base/output_paths.h"
 #include "host/base/shell_quote.h"
+#include "host/campaign/kill_switch.h"
 #include "host/campaign/ranks.h"
 #include "host/campaign/run_memory.h"
 #include "host/campaign/streamed_run.h"
@@ -205,10 +206,10 @@ int run_basin_campaign(const RunOptions& o, const CampaignSettings& settings,
   const ReportOutcome report = report_after_run(output, o.no_report, request.samples);
   if (o.json) {
     nlohmann::ordered_json json = summary_json(run.summary, run.info, output);
-    json["peak_host_bytes_estimate"] = bytes;
-    json["peak_host_bytes"] = peak_resident_bytes();
     json["report"] =
         report.path ? nlohmann::ordered_json(*report.path) : nlohmann::ordered_json(nullptr);
+    json["peak_host_bytes_estimate"] = bytes;
+    json["peak_host_bytes"] = peak_resident_bytes();
     json["basin"] = basin_json(basin);
     std::cout << json.dump(2) << '\n';
   } else {
@@ -255,6 +256,7 @@ int run_run_command(const RunOptions& o) {
   stream.output = output;
   stream.resume = o.resume;
   stream.command_line = o.command_line;
+  stream.commit_hook = kill_switch_from_environment();
   if (o.chunk_samples > 0) {
     require_chunk_samples("--chunk-samples", o.chunk_samples);
     stream.chunk_samples = o.chunk_samples;
@@ -290,14 +292,14 @@ int run_run_command(const RunOptions& o) {
 
   if (o.json) {
     nlohmann::ordered_json json = summary_json(run.summary, run.info, output);
+    json["report"] =
+        report.path ? nlohmann::ordered_json(*report.path) : nlohmann::ordered_json(nullptr);
     json["first_sample"] = run.first_sample;
     json["resumed_from"] = run.resumed_from;
     json["ranks"] = run.ranks;
     json["chunk_samples"] = stream.chunk_samples;
     json["peak_host_bytes_estimate"] = bytes;
     json["peak_host_bytes"] = peak_resident_bytes();
-    json["report"] =
-        report.path ? nlohmann::ordered_json(*report.path) : nlohmann::ordered_json(nullptr);
     std::cout << json.dump(2) << '\n';
   } else {
     print_summary(settings, run.field.data.get(), run.summary, run.info, output);

@@ -27,8 +27,6 @@ void require_same_run(const Shard& first, const Shard& other) {
                     "one eglider run --shard",
                     other.path, first.path, what));
   };
-  if (a.campaign_hash != b.campaign_hash)
-    throw refuse(fmt::format("campaign hash {} against {}", b.campaign_hash, a.campaign_hash));
   if (a.seed != b.seed)
     throw refuse(fmt::format("seed {} against {}", b.seed, a.seed));
   if (a.campaign_samples != b.campaign_samples) {
@@ -36,6 +34,8 @@ void require_same_run(const Shard& first, const Shard& other) {
   }
   if (a.eglider_version != b.eglider_version)
     throw refuse(fmt::format("eglider {} against {}", b.eglider_version, a.eglider_version));
+  if (a.campaign_hash != b.campaign_hash)
+    throw refuse(fmt::format("campaign hash {} against {}", b.campaign_hash, a.campaign_hash));
 }
 
 // Every sample of [0, N) in exactly one shard, the shards sorted by their first sample.

@@ -134,11 +134,17 @@ eglider_cli_case(uniform_mass_from_zero_refused CODE 2
 eglider_cli_case(lognormal_mass_accepted CODE 0
                  ARGS validate ${EGLIDER_CLI_DATA}/lognormal_mass.toml STDOUT "lognormal")
 
-# Memory: allocations sized by an input are estimated and refused past --max-memory.
-eglider_cli_case(samples_beyond_memory CODE 2
+# Memory: allocations sized by an input are estimated and refused past --max-memory. A streamed
+# run needs its chunks, not its samples: 10^10 samples are not refused (one shard of 100 runs),
+# while 2^22-sample chunks (about 1.7 GB) are, under a 256 MiB limit.
+eglider_cli_case(samples_10_to_the_10_accepted CODE 0
                  ARGS run ${EGLIDER_CLI_DATA}/minimal.toml --samples 10000000000
-                      --out ${HARD_OUT}/huge.h5
-                 STDERR "--samples 10000000000 needs [0-9]+ bytes \\([0-9.e+]+ GiB\\), more than the memory limit of [0-9]+ bytes"
+                      --shard 0/100000000 --no-report --quiet --out ${HARD_OUT}/huge_shard.h5
+                 STDOUT "samples   100 " FILE ${HARD_OUT}/huge_shard.h5)
+eglider_cli_case(chunk_beyond_memory CODE 2
+                 ARGS run ${EGLIDER_CLI_DATA}/minimal.toml --samples 10000000000
+                      --chunk-samples 4194304 --max-memory 256M --out ${HARD_OUT}/huge.h5
+                 STDERR "--samples 10000000000 needs [0-9]+ bytes \\([0-9.e+]+ GiB\\), more than the memory limit of 268435456 bytes"
                  NO_FILE ${HARD_OUT}/huge.h5)
 eglider_cli_case(max_memory_small CODE 2
                  ARGS run ${EGLIDER_CLI_DATA}/minimal.toml --samples 100000 --max-memory 1M

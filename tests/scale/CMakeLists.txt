@@ -1,0 +1,29 @@
+# Streamed runs at scale (docs/scaling.md): resume after kill -9, MPI ranks, shards and merge,
+# bounded host memory. Each case is a script that runs eglider and compares its results file
+# with an uninterrupted single-process run through results_equal (HDF5 C library only).
+add_executable(results_equal results_equal.cpp)
+target_link_libraries(results_equal PRIVATE hdf5::hdf5)
+
+set(EGLIDER_SCALE_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${EGLIDER_SCALE_OUT})
+function(eglider_scale_case name script)
+  add_test(NAME scale:${name}
+           COMMAND ${CMAKE_COMMAND} -DEGLIDER=$<TARGET_FILE:eglider>
+                   -DRESULTS_EQUAL=$<TARGET_FILE:results_equal>
+                   -DCAMPAIGN=${CMAKE_CURRENT_SOURCE_DIR}/data/short.toml
+                   -DOUT=${EGLIDER_SCALE_OUT}/${name} -DMPIEXEC=${MPIEXEC_EXECUTABLE} ${ARGN}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  set_tests_properties(scale:${name} PROPERTIES LABELS scale)
+endfunction()
+
+foreach(point before_commit during_commit after_commit)
+  eglider_scale_case(kill_${point} kill_resume.cmake -DPOINT=${point})
+endforeach()
+eglider_scale_case(kill_at_any_moment kill_any_moment.cmake)
+eglider_scale_case(shards_merge shards_merge.cmake)
+eglider_scale_case(stale_report stale_report.cmake)
+eglider_scale_case(memory_bound memory_bound.cmake)
+if(EGLIDER_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  eglider_scale_case(mpi_equal mpi_equal.cmake)
+  eglider_scale_case(mpi_resume mpi_resume.cmake)
+endif()

@@ -1,0 +1,20 @@
+# Peak host memory (VmHWM, which the run reads from /proc/self/status and prints as
+# peak_host_bytes) of a streamed CPU run stays under the stated bound (peak_host_bytes_estimate)
+# and does not grow with the sample count: 10^7 samples within 10 % of 10^6.
+include(${CMAKE_CURRENT_LIST_DIR}/scale_common.cmake)
+foreach(samples 1000000 10000000)
+  run_eglider(EXPECT 0 COMMAND ${EGLIDER} run ${CAMPAIGN} --samples ${samples} --chunk-samples 65536
+                               --threads 2 --no-report --quiet --json --out ${OUT}/run.h5)
+  string(JSON peak_${samples} GET "${LAST_STDOUT}" peak_host_bytes)
+  string(JSON bound_${samples} GET "${LAST_STDOUT}" peak_host_bytes_estimate)
+  string(REGEX REPLACE "\\..*" "" bound_${samples} "${bound_${samples}}")
+  message(STATUS "${samples} samples: VmHWM ${peak_${samples}} bytes, bound ${bound_${samples}}")
+  if(NOT peak_${samples} LESS bound_${samples})
+    message(FATAL_ERROR "${samples} samples: VmHWM ${peak_${samples}} over the bound ${bound_${samples}}")
+  endif()
+  file(REMOVE ${OUT}/run.h5)
+endforeach()
+math(EXPR growth "100 * (${peak_10000000} - ${peak_1000000}) / ${peak_1000000}")
+if(growth GREATER_EQUAL 10 OR growth LESS_EQUAL -10)
+  message(FATAL_ERROR "VmHWM of 10^7 samples is ${growth} % away from 10^6 samples")
+endif()

@@ -3,26 +3,19 @@
 #include <algorithm>
 #include <stdexcept>
 
-#ifdef EGLIDER_HAVE_MPI
-#include <mpi.h>
-
 #include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <optional>
 #include <thread>
+
+#ifdef EGLIDER_HAVE_MPI
+#include <mpi.h>
 #endif
 
 namespace eglider {
-
-#ifdef EGLIDER_HAVE_MPI
 namespace {
-
-enum Tag : int { kFinished = 1, kResults = 2, kDraws = 3, kAssign = 4 };
-
-// A finished unit's announcement: first, count (0: "ready for one"), then the outcome counts.
-using Header = std::array<long long, 2 + kSampleOutcomeCount>;
 
 class UnitQueue {
  public:
@@ -40,17 +33,12 @@ class UnitQueue {
   std::mutex mutex_;
 };
 
-void send_assignment(int rank, const std::optional<SampleRange>& unit) {
-  long long range[2] = {unit ? unit->first : 0, unit ? unit->count : 0};
-  MPI_Send(range, 2, MPI_LONG_LONG, rank, kAssign, MPI_COMM_WORLD);
-}
-
-// Rank 0's own share, on a second thread: one unit at a time, handed to the main thread, which
-// writes it before this thread reuses the buffer.
+// This process's own share, on a second thread: it computes the next unit into a second buffer
+// while the main thread writes the one it handed over, so computing and writing overlap.
 class LocalWorker {
  public:
-  LocalWorker(SampleRunner& runner, UnitQueue& queue)
-      : thread_([this, &runner, &queue] { work(runner, queue); }) {}
+  LocalWorker(SampleRunner& runner, UnitQueue& queue, const ProgressCallback& progress)
+      : progress_(progress), thread_([this, &runner, &queue] { work(runner, queue); }) {}
   ~LocalWorker() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -66,7 +54,7 @@ class LocalWorker {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait_for(lock, wait, [this] { return ready_ || finished_; });
     if (ready_) {
-      done(unit_.first, outputs_, counts_);
+      done(unit_.first, outputs_[handed_], counts_);
       ready_ = false;
       changed_.notify_all();
       return true;
@@ -79,30 +67,38 @@ class LocalWorker {
  private:
   void work(SampleRunner& runner, UnitQueue& queue) {
     try {
+      int buffer = 0;
+      long long done_before = 0;
       while (const std::optional<SampleRange> unit = queue.take()) {
         OutcomeCounts counts{};
-        runner.run(unit->first, unit->count, &outputs_, &counts);
+        runner.run(unit->first, unit->count, &outputs_[buffer], &counts, [&](long long done) {
+          if (progress_)
+            progress_(done_before + done);
+        });
+        done_before += unit->count;
         std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [this] { return !ready_ || stop_; });  // the last one is written
         if (stop_)
           break;
         unit_ = *unit;
         counts_ = counts;
+        handed_ = buffer;
         ready_ = true;
         changed_.notify_all();
-        changed_.wait(lock, [this] { return !ready_ || stop_; });
-        if (stop_)
-          break;
+        buffer = 1 - buffer;
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
       failure_ = std::current_exception();
     }
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
     finished_ = true;
     changed_.notify_all();
   }
 
-  SampleOutputs outputs_;
+  ProgressCallback progress_;  // samples this worker finished, from its thread
+  SampleOutputs outputs_[2];
+  int handed_ = 0;
   SampleRange unit_;
   OutcomeCounts counts_{};
   bool ready_ = false, finished_ = false, stop_ = false;
@@ -114,12 +110,35 @@ class LocalWorker {
 
 }  // namespace
 
+void run_units_overlapped(SampleRunner& runner, const std::vector<SampleRange>& units,
+                          const UnitDone& done, const ProgressCallback& progress) {
+  UnitQueue queue(units);
+  LocalWorker local(runner, queue, progress);
+  while (local.poll(done, std::chrono::milliseconds(50))) {
+  }
+}
+
+#ifdef EGLIDER_HAVE_MPI
+namespace {
+
+enum Tag : int { kFinished = 1, kResults = 2, kDraws = 3, kAssign = 4 };
+
+// A finished unit's announcement: first, count (0: "ready for one"), then the outcome counts.
+using Header = std::array<long long, 2 + kSampleOutcomeCount>;
+
+void send_assignment(int rank, const std::optional<SampleRange>& unit) {
+  long long range[2] = {unit ? unit->first : 0, unit ? unit->count : 0};
+  MPI_Send(range, 2, MPI_LONG_LONG, rank, kAssign, MPI_COMM_WORLD);
+}
+
+}  // namespace
+
 void coordinate_units(SampleRunner& runner, const std::vector<SampleRange>& units,
                       const UnitDone& done) {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   UnitQueue queue(units);
-  LocalWorker local(runner, queue);
+  LocalWorker local(runner, queue, {});
   int serving = size - 1;
   bool local_busy = true;
   SampleOutputs received;

@@ -21,6 +21,10 @@ struct SampleRange {
 using UnitDone =
     std::function<void(long long first, const SampleOutputs& outputs, const OutcomeCounts& counts)>;
 
+// One process: computes the units on a second thread, a unit ahead of the writing, and passes
+// each to `done` on this thread, in order; `progress` gets the samples computed so far.
+void run_units_overlapped(SampleRunner& runner, const std::vector<SampleRange>& units,
+                          const UnitDone& done, const ProgressCallback& progress);
 // Rank 0 of a job of two or more ranks.
 void coordinate_units(SampleRunner& runner, const std::vector<SampleRange>& units,
                       const UnitDone& done);

@@ -306,19 +306,11 @@ StreamedRun run_streamed_campaign(const CampaignSettings& settings,
                              const OutcomeCounts& unit_counts) {
     committer.add(first, outputs, unit_counts);
     done_this_session += static_cast<long long>(outputs.results.size());
-    if (progress.update)
+    if (progress.update && ranks.size() > 1)  // one process: its worker reports each sample
       progress.update(done_this_session);
   };
   if (ranks.size() == 1) {
-    SampleOutputs chunk;
-    for (const SampleRange& unit : units) {
-      OutcomeCounts unit_counts{};
-      runner.run(unit.first, unit.count, &chunk, &unit_counts, [&](long long done) {
-        if (progress.update)
-          progress.update(done_this_session + done);
-      });
-      unit_done(unit.first, chunk, unit_counts);
-    }
+    run_units_overlapped(runner, units, unit_done, progress.update);
   } else {
     try {
       coordinate_units(runner, units, unit_done);

@@ -408,6 +408,21 @@ void read_rows(hid_t dataset, hid_t memory_type, hsize_t first, hsize_t count, v
           "dataset '" + object_name(dataset) + "': cannot read (truncated file?)");
 }
 
+void copy_stored_chunk(hid_t from, hid_t to, hsize_t first_row) {
+  const hsize_t offset[2] = {first_row, 0};
+  hsize_t bytes = 0;
+  require(H5Dget_chunk_storage_size(from, offset, &bytes) >= 0 && bytes > 0,
+          "dataset '" + object_name(from) + "': chunk at row " + std::to_string(first_row) +
+              " missing");
+  std::vector<unsigned char> data(static_cast<size_t>(bytes));
+  uint32_t filters = 0;
+  require(H5Dread_chunk(from, H5P_DEFAULT, offset, &filters, data.data()) >= 0,
+          "dataset '" + object_name(from) + "': cannot read the chunk at row " +
+              std::to_string(first_row));
+  check_write(H5Dwrite_chunk(to, H5P_DEFAULT, filters, offset, data.size(), data.data()),
+              "copy a chunk of '" + object_name(to) + "'");
+}
+
 void set_double_attribute(hid_t object, const std::string& name, double value) {
   if (!has_attribute(object, name)) {
     write_double_attribute(object, name, value);

@@ -86,6 +86,9 @@ Handle create_row_dataset(hid_t location, const std::string& name, hid_t type, h
 // [rows, columns] dataset), in memory type H5T_NATIVE_DOUBLE or H5T_NATIVE_INT.
 void write_rows(hid_t dataset, hid_t memory_type, hsize_t first, hsize_t count, const void* data);
 void read_rows(hid_t dataset, hid_t memory_type, hsize_t first, hsize_t count, void* data);
+// Copies the stored (compressed) chunk that starts at row `first_row` of `from` into `to`, a
+// dataset of the same shape, type, chunks and filters, without decompressing it.
+void copy_stored_chunk(hid_t from, hid_t to, hsize_t first_row);
 // Creates the attribute or overwrites it in place: what a resumed or repeated step writes.
 void set_double_attribute(hid_t object, const std::string& name, double value);
 void set_string_attribute(hid_t object, const std::string& name, const std::string& value);

@@ -30,10 +30,7 @@ double seconds_since(Clock::time_point start) {
 
 // The file's share of the campaign: the shard's contiguous range, or all of it.
 SampleRange file_range(const StreamedRunRequest& request) {
-  const long long total = request.run.samples;
-  const long long first = total * request.shard_index / request.shard_count;
-  const long long end = total * (request.shard_index + 1) / request.shard_count;
-  return {first, end - first};
+  return shard_range(request.run.samples, request.shard_index, request.shard_count);
 }
 
 bool is_results_file(const std::string& path) {
@@ -158,6 +155,13 @@ std::vector<SampleRange> remaining_units(const SampleRange& range, long long com
 }
 
 }  // namespace
+
+SampleRange shard_range(long long samples, int index, int count) {
+  // floor(samples i / count) without the product, which overflows for 10^10 samples.
+  const long long quotient = samples / count, remainder = samples % count;
+  const auto bound = [&](int i) { return quotient * i + remainder * i / count; };
+  return {bound(index), bound(index + 1) - bound(index)};
+}
 
 std::pair<int, int> parse_shard(const std::string& option, const std::string& text) {
   const size_t slash = text.find('/');

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "host/campaign/rank_exchange.h"
 #include "host/engine/campaign_runner.h"
 #include "host/engine/outcome_statistics.h"
 #include "host/model/campaign_settings.h"
@@ -47,6 +48,10 @@ struct StreamedRun {
   bool already_complete = false;  // --resume of a finished file: nothing ran
   int ranks = 1;
 };
+
+// The samples of shard `index` of `count` of a campaign of `samples`: contiguous, in order, and
+// together every sample exactly once; sizes differ by at most one.
+SampleRange shard_range(long long samples, int index, int count);
 
 // "I/N" (--shard) -> {I, N}, 0 <= I < N; InputError naming the option otherwise.
 std::pair<int, int> parse_shard(const std::string& option, const std::string& text);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -185,7 +186,56 @@ ResultsWriter ResultsWriter::create(const std::string& path, const CampaignSetti
   return w;
 }
 
+namespace {
+
+// The committed prefix of `path` (whole HDF5 chunks) into a new file at `copy_path`.
+void copy_committed(const std::string& path, const std::string& copy_path) {
+  const h5::Handle from = h5::open_file_read(path);
+  const long long committed = read_count(from, "committed_samples");
+  const long long chunk_rows = read_count(from, "chunk_rows");
+  h5::Handle to = h5::create_streamed_file(copy_path);
+  h5::copy_attributes(from, to);
+  h5::copy_object(from, "campaign", to);
+  h5::copy_object(from, "summary", to);
+  const h5::Handle from_samples = h5::open_group(from, "samples");
+  h5::Handle to_samples = h5::create_group(to, "samples");
+  std::vector<std::string> names;
+  for (const ResultColumn& c : kResultColumns)
+    names.push_back(c.name);
+  if (h5::link_exists(from_samples, "params")) {
+    h5::Handle params = h5::create_group(to_samples, "params");
+    for (const std::string& name : h5::child_names(h5::open_group(from_samples, "params")))
+      names.push_back("params/" + name);
+  }
+  for (const std::string& name : names) {
+    const h5::Handle source = h5::open_dataset(from_samples, name);
+    const std::vector<hsize_t> dims = h5::dataset_dims(source);
+    const h5::Handle type(H5Dget_type(source), H5Tclose);
+    const bool integer = H5Tget_class(type) == H5T_INTEGER;
+    h5::Handle target =
+        h5::create_row_dataset(to_samples, name, integer ? H5T_STD_I32LE : H5T_IEEE_F64LE, dims[0],
+                               dims.size() == 2 ? dims[1] : 1, static_cast<hsize_t>(chunk_rows));
+    h5::copy_attributes(source, target);
+    for (long long row = 0; row < committed; row += chunk_rows)
+      h5::copy_stored_chunk(source, target, static_cast<hsize_t>(row));
+  }
+  h5::flush(to);
+}
+
+}  // namespace
+
 ResultsWriter ResultsWriter::reopen(const std::string& path) {
+  const std::string copy_path = path + ".resume";
+  try {
+    copy_committed(path, copy_path);
+  } catch (...) {
+    std::remove(copy_path.c_str());
+    throw;
+  }
+  if (std::rename(copy_path.c_str(), path.c_str()) != 0) {
+    std::remove(copy_path.c_str());
+    throw std::runtime_error("cannot replace '" + path + "' with its committed samples");
+  }
   ResultsWriter w;
   w.file_ = h5::open_streamed_file_update(path);
   const hid_t file = w.file_;

@@ -52,7 +52,10 @@ class ResultsWriter {
   static ResultsWriter create(const std::string& path, const CampaignSettings& settings,
                               const FieldData* field, const ResultsIdentity& identity,
                               const RunInfo& run, long long chunk_rows);
-  // An incomplete file, reopened to go on after its last commit (also after a kill -9).
+  // An incomplete file, to go on after its last commit (also after a kill -9). The committed
+  // chunks are copied, still compressed, into a fresh file (`path`.resume) that then replaces
+  // `path`: whatever a killed writer left past its last commit (chunk index entries, space
+  // the superblock never accounted for) stays behind in the old file.
   static ResultsWriter reopen(const std::string& path);
 
   // Writes samples [first, first + chunk.size()) of the campaign into the file's datasets. They

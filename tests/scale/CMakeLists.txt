@@ -1,6 +1,8 @@
 # Streamed runs at scale (docs/scaling.md): resume after kill -9, MPI ranks, shards and merge,
 # bounded host memory. Each case is a script that runs eglider and compares its results file
 # with an uninterrupted single-process run through results_equal (HDF5 C library only).
+eglider_add_catch_test(scale_tests SOURCES shard_range_test.cpp LIBRARIES eglider_campaign)
+
 add_executable(results_equal results_equal.cpp)
 target_link_libraries(results_equal PRIVATE hdf5::hdf5)
 

@@ -1,8 +1,10 @@
 #include "host/outputs/results_file.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -146,7 +148,10 @@ ResultsWriter ResultsWriter::create(const std::string& path, const CampaignSetti
                                     const FieldData* field, const ResultsIdentity& identity,
                                     const RunInfo& run, long long chunk_rows) {
   ResultsWriter w;
-  w.file_ = h5::create_streamed_file(path);
+  // Made at `path`.partial and renamed once its header is on disk: a kill while the header is
+  // being written leaves no file at `path` that --resume could not read.
+  const std::string partial = path + ".partial";
+  w.file_ = h5::create_streamed_file(partial);
   w.first_sample_ = identity.first_sample;
   w.sample_count_ = identity.sample_count;
   w.chunk_rows_ = chunk_rows;
@@ -183,6 +188,8 @@ ResultsWriter ResultsWriter::create(const std::string& path, const CampaignSetti
   write_counts(w.summary_, 0, OutcomeCounts{});
   h5::write_double_attribute(w.summary_, "runtime_s", 0.0);
   h5::flush(file);
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+    throw InputError("cannot write '" + path + "': " + std::strerror(errno));
   return w;
 }
 

@@ -53,7 +53,8 @@ struct CampaignResults {
 constexpr long long kMaxReportSamples = 100'000'000;
 
 // Host memory a report of `samples` needs: it reads every per-sample dataset whole and sorts
-// copies of some (docs/scaling.md gives the measurement behind the constants).
+// copies of some. Measured: 230 MB for 10^6 samples with 7 dispersed values each (about 210 B a
+// sample over the process); 400 B leaves room for all 16 dispersed values (docs/scaling.md).
 constexpr double report_host_bytes(long long samples) {
   return 64.0 * 1024 * 1024 + 400.0 * static_cast<double>(samples);
 }

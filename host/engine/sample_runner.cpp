@@ -33,7 +33,8 @@ SampleRunner::SampleRunner(const CampaignSettings& settings, const RunRequest& r
   // One GPU per MPI rank: the device is chosen before anything touches the CUDA context.
   int devices = 0;
   if (cudaGetDeviceCount(&devices) == cudaSuccess && devices > 0)
-    cudaSetDevice(gpu_device % devices);
+    gpu_device_ = gpu_device % devices;
+  cudaSetDevice(gpu_device_);
   gpu_ = std::make_unique<GpuEngine>(engine_, field_.sampler, request.texture_mode, plan_);
 #else
   (void)gpu_device;
@@ -47,6 +48,8 @@ void SampleRunner::run(long long first, long long count, SampleOutputs* out, Out
   out->resize(count);
 #ifdef EGLIDER_HAVE_CUDA
   if (gpu_) {
+    // The current device is per thread, and run() may be called from a worker thread.
+    cudaSetDevice(gpu_device_);
     gpu_->run_batch(first, count, out->results.data(), out->draws.data(), counts);
     if (progress)
       progress(count);

@@ -48,6 +48,7 @@ class SampleRunner {
   DispersionPlan plan_;
   int threads_;
   std::string gpu_name_;
+  int gpu_device_ = 0;  // the CUDA device of this runner
   std::unique_ptr<GpuEngine> gpu_;
 };
 

@@ -74,7 +74,6 @@ class ResultsWriter {
 
   long long committed() const { return committed_; }
   long long first_sample() const { return first_sample_; }
-  long long sample_count() const { return sample_count_; }
   // Outcome counts of the committed samples, counted from /samples/outcome (not from the
   // summary attributes, which a kill can leave a commit behind).
   OutcomeCounts committed_counts() const;

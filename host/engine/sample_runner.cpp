@@ -37,7 +37,7 @@ SampleRunner::SampleRunner(const CampaignSettings& settings, const RunRequest& r
   cudaSetDevice(gpu_device_);
   gpu_ = std::make_unique<GpuEngine>(engine_, field_.sampler, request.texture_mode, plan_);
 #else
-  (void)gpu_device;
+  gpu_device_ = gpu_device;  // what a CUDA build would use; this one has no GPU
 #endif
 }
 

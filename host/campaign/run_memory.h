@@ -21,9 +21,10 @@ inline constexpr double kProcessBaseBytes = 64.0 * 1024 * 1024;
 inline constexpr double kSampleHostBytes = sizeof(SampleResult) + sizeof(SampleDraws);
 
 // Rank 0's bound (the largest of the job): two chunks in the process's own worker (one being
-// computed while the one before it is written), on MPI one more received from another rank, on
-// the GPU one more staged for the device, one column of a chunk as it is written, and the
-// trajectories' samples; the field grid comes on top (the run holds it once).
+// computed while the one before it is written), on MPI one more received from another rank, one
+// column of a chunk as it is written, and the trajectories' samples; on the GPU (which copies
+// straight into the chunk buffers) one chunk more as room for the CUDA runtime's own host
+// memory. The field grid comes on top (the run holds it once).
 constexpr double streamed_run_host_bytes(const RunMemoryShape& shape) {
   const double chunk = static_cast<double>(shape.chunk_samples);
   const double chunks = 2.0 + (shape.ranks > 1 ? 1.0 : 0.0) + (shape.gpu ? 1.0 : 0.0);

@@ -57,6 +57,9 @@ include(tests/fuzz/fuzz_flags.cmake)  # EGLIDER_FUZZ: sanitizer flags for every 
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+# zlib: the per-sample datasets' deflate, run on all host threads (host/base/chunk_compression).
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -13,7 +13,7 @@ packages=(
   libcli11-dev
   nlohmann-json3-dev
   libfmt-dev
-  libpng-dev zlib1g-dev libxml2-utils
+  libpng-dev zlib1g-dev libxml2-utils  # zlib: also the parallel compression of results
   libboost-dev
   openmpi-bin libopenmpi-dev  # MPI campaigns over ranks and nodes (docs/scaling.md)
   clang-14 libfuzzer-14-dev  # the fuzz targets' smoke run in `make test` (docs/fuzzing.md)

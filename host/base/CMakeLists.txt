@@ -14,7 +14,8 @@ add_custom_target(eglider_build_info
                   COMMENT "Writing the commit into build_info.h" VERBATIM)
 file(GLOB EGLIDER_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 eglider_add_layer(eglider_base SOURCES ${EGLIDER_BASE_SOURCES}
-                  PUBLIC hdf5::hdf5 hdf5::hdf5_hl fmt::fmt nlohmann_json::nlohmann_json)
+                  PUBLIC hdf5::hdf5 hdf5::hdf5_hl fmt::fmt nlohmann_json::nlohmann_json
+                  PRIVATE ZLIB::ZLIB Threads::Threads)
 target_include_directories(eglider_base PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(eglider_base PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_features(eglider_base PUBLIC cxx_std_17)

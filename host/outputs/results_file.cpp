@@ -12,6 +12,7 @@
 
 #include "build_info.h"
 #include "host/base/atomic_file.h"
+#include "host/base/chunk_compression.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
 #include "host/base/output_header.h"
@@ -322,7 +323,7 @@ void ResultsWriter::write_samples(long long first, const SampleOutputs& chunk) {
       int* codes = reinterpret_cast<int*>(buffer_.data());
       for (long long i = 0; i < count; ++i)
         codes[i] = static_cast<int>(chunk.results[i].outcome);
-      h5::write_rows(column.dataset, H5T_NATIVE_INT, row, count, codes);
+      h5::write_rows_compressed(column.dataset, row, count, codes);
       continue;
     }
     for (long long i = 0; i < count; ++i) {
@@ -334,7 +335,7 @@ void ResultsWriter::write_samples(long long first, const SampleOutputs& chunk) {
           out[k] = chunk.draws[i].value[column.target][k];
       }
     }
-    h5::write_rows(column.dataset, H5T_NATIVE_DOUBLE, row, count, buffer_.data());
+    h5::write_rows_compressed(column.dataset, row, count, buffer_.data());
   }
 }
 

@@ -20,27 +20,23 @@ void ProgressReporter::restart(long long total) {
 }
 
 void ProgressReporter::update(long long done) {
-  if (quiet_)
+  // On a terminal only: a pipe or a batch job's log gets the summary, not a stream of lines.
+  if (quiet_ || !terminal_)
     return;
   std::lock_guard<std::mutex> lock(mutex_);
   const auto now = std::chrono::steady_clock::now();
   const double since_print = std::chrono::duration<double>(now - last_print_).count();
-  if (since_print < (terminal_ ? 0.2 : 5.0) && done < total_)
+  if (since_print < 0.2 && done < total_)
     return;
   last_print_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
   const double eta = rate > 0.0 ? (total_ - done) / rate : 0.0;
   const double fraction = total_ > 0 ? static_cast<double>(done) / total_ : 1.0;
-  if (terminal_) {
-    const int width = 30;
-    const int filled = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld samples  %.3g samples/s  ETA %.0f s ", filled,
-                 "##############################", width - filled, "", done, total_, rate, eta);
-  } else {
-    std::fprintf(stderr, "progress: %lld/%lld samples (%.1f%%), %.3g samples/s, ETA %.0f s\n", done,
-                 total_, 100.0 * fraction, rate, eta);
-  }
+  const int width = 30;
+  const int filled = static_cast<int>(fraction * width);
+  std::fprintf(stderr, "\r[%.*s%*s] %lld/%lld samples  %.3g samples/s  ETA %.0f s ", filled,
+               "##############################", width - filled, "", done, total_, rate, eta);
   std::fflush(stderr);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// Progress of a long run on stderr: a redrawn bar (samples, samples/s, ETA) on a terminal, one
-// line every few seconds in a pipe or log, nothing when quiet.
+// Progress of a long run on stderr: a redrawn bar (samples, samples/s, ETA) on a terminal;
+// nothing in a pipe or log, or when quiet.
 #include <chrono>
 #include <mutex>
 

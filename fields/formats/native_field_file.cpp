@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "fields/formats/stored_values.h"
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
@@ -28,7 +29,9 @@ long long axis_length(hid_t file, int axis) {
 // (origin, spacing).
 std::pair<double, double> read_axis(hid_t file, int axis) {
   const std::string name = kAxisScales[axis];
-  const std::vector<double> values = h5::read_double_dataset(h5::open_dataset(file, name));
+  const h5::Handle scale = h5::open_dataset(file, name);
+  require_stored_values(scale, name);
+  const std::vector<double> values = h5::read_double_dataset(scale);
   const double spacing = (values.back() - values.front()) / static_cast<double>(values.size() - 1);
   for (size_t i = 1; i < values.size(); ++i) {
     const double step = values[i] - values[i - 1];
@@ -81,15 +84,20 @@ FieldData read_native(const std::string& path) {
   const std::vector<hsize_t> expected = {static_cast<hsize_t>(counts[2]),
                                          static_cast<hsize_t>(counts[1]),
                                          static_cast<hsize_t>(counts[0])};
-  field.nodes.assign(4 * static_cast<size_t>(field.node_count()), 0.0);
+  // Every component is checked against what the file holds before the grid is allocated.
+  h5::Handle datasets[4];
   for (int c = 0; c < 4; ++c) {
-    h5::Handle dataset = h5::open_dataset(file, kComponents[c]);
-    if (h5::dataset_dims(dataset) != expected) {
+    datasets[c] = h5::open_dataset(file, kComponents[c]);
+    if (h5::dataset_dims(datasets[c]) != expected) {
       throw InputError(fmt::format("dataset '{}' is not [nz, ny, nx] = [{}, {}, {}]",
                                    kComponents[c], counts[2], counts[1], counts[0]));
     }
-    check_units(dataset, kComponents[c], c < 3 ? "V m-1" : "V");
-    const std::vector<double> values = h5::read_double_dataset(dataset);
+    check_units(datasets[c], kComponents[c], c < 3 ? "V m-1" : "V");
+    require_stored_values(datasets[c], kComponents[c]);
+  }
+  field.nodes.assign(4 * static_cast<size_t>(field.node_count()), 0.0);
+  for (int c = 0; c < 4; ++c) {
+    const std::vector<double> values = h5::read_double_dataset(datasets[c]);
     for (size_t n = 0; n < values.size(); ++n)
       field.nodes[4 * n + c] = values[n];
   }

@@ -117,7 +117,9 @@ enum class Defect {
   kNaN,
   kHugeAxis,
   kShape,
-  kNaNBodyCenter
+  kNaNBodyCenter,
+  kUnwrittenAxis,
+  kUnwrittenComponent
 };
 
 std::string write_raw(const std::string& name, Defect defect) {
@@ -143,7 +145,10 @@ std::string write_raw(const std::string& name, Defect defect) {
   } else {
     f.dataset("x_m", {3}, x, "m");
   }
-  f.dataset("y_m", {2}, {0.0, 1.0}, "m");
+  f.dataset(
+      "y_m", {2},
+      defect == Defect::kUnwrittenAxis ? std::vector<double>{} : std::vector<double>{0.0, 1.0},
+      "m");
   f.dataset("z_m", {2}, {0.0, 1.0}, "m");
   std::vector<double> values(12, 0.5);
   if (defect == Defect::kNaN)
@@ -157,6 +162,8 @@ std::string write_raw(const std::string& name, Defect defect) {
       units = "V/cm";
     if (c == 2 && defect == Defect::kShape) {
       f.dataset(names[c], {2, 3, 2}, values, units);
+    } else if (c == 1 && defect == Defect::kUnwrittenComponent) {
+      f.dataset(names[c], {2, 2, 3}, {}, units);
     } else {
       f.dataset(names[c], {2, 2, 3}, values, units);
     }
@@ -182,6 +189,11 @@ TEST_CASE("Malformed native files are refused with the file and the reason", "[f
       {Defect::kShape, "dataset 'E_z' is not [nz, ny, nx]"},
       // A NaN placement used to load as a field that lies nowhere (a silent zero field).
       {Defect::kNaNBodyCenter, "body_center_grid_m must be three finite numbers in m"},
+      // Extents cost nothing to claim: a dataset never written would read as fill values, and
+      // at 2^28 nodes allocate gigabytes for a file of a few KB.
+      {Defect::kUnwrittenAxis, "dataset 'y_m' declares 2 values but the file holds at most 0"},
+      {Defect::kUnwrittenComponent,
+       "dataset 'E_y' declares 12 values but the file holds at most 0"},
   };
   int index = 0;
   for (const auto& [defect, phrase] : cases) {

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "fields/formats/stored_values.h"
 #include "host/base/did_you_mean.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
@@ -244,6 +245,8 @@ Component open_component(hid_t location, const std::string& name, const std::str
   }
   // Before anything is read: a damaged or hostile file must not make us allocate its claim.
   check_claimed_node_count(c.nodes[0], c.nodes[1], c.nodes[2], "'" + path + "'");
+  if (!c.constant)
+    require_stored_values(c.dataset, path);
   return c;
 }
 
@@ -492,6 +495,15 @@ FieldData import_field(const std::string& path, const OpenPmdSelection& selectio
   for (std::size_t c = 0; c < components.size(); ++c) {
     for (int a = 0; a < 3; ++a) {
       double s = (phi.origin_m[a] - components[c].origin_m[a]) / h[a];
+      // Finite attributes can still overflow in gridGlobalOffset * gridUnitSI + position *
+      // gridSpacing; a NaN shift would otherwise pass the one-cell test below.
+      if (!std::isfinite(s)) {
+        fail(
+            fmt::format("'{}' has no finite offset from '{}' along {} (origins {} m and {} m, "
+                        "spacing {} m): gridGlobalOffset, gridUnitSI or position overflow",
+                        components[c].path, phi.path, kAxisNames[a], components[c].origin_m[a],
+                        phi.origin_m[a], h[a]));
+      }
       if (std::fabs(s) < kPlacementTolerance)
         s = 0.0;
       if (std::fabs(s) >= 1.0) {

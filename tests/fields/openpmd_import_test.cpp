@@ -136,7 +136,8 @@ struct FileSpec {
   std::vector<double> e_unit_dimension = {1, 1, -3, -1, 0, 0, 0};
   bool write_phi = true;
   bool write_e_y = true;
-  bool huge_e_y = false;  // E/y claims 10^12 points, none allocated
+  bool huge_e_y = false;       // E/y claims 10^12 points, none allocated
+  bool unwritten_e_y = false;  // E/y has the mesh's extent, but none of its chunks was written
   bool nan_in_e_x = false;
   bool two_d_e_x = false;
   std::string encoding = "groupBased";
@@ -186,10 +187,10 @@ Id put_component(hid_t location, const std::string& name, const FileSpec& s, int
     for (int a = 0; a < 3; ++a)
       extents[a] = static_cast<std::uint64_t>(n[a]);
     put_uint64s(*object, "shape", spec.shape ? *spec.shape : stored_order(s, extents));
-  } else if (s.huge_e_y && c == 1) {
+  } else if ((s.huge_e_y || s.unwritten_e_y) && c == 1) {
     const hsize_t huge[3] = {10000, 10000, 10000};
-    const hsize_t chunk[3] = {16, 16, 16};
-    Id space(H5Screate_simple(3, huge, nullptr), H5Sclose);
+    const hsize_t chunk[3] = {2, 2, 2};
+    Id space(H5Screate_simple(3, s.huge_e_y ? huge : dims.data(), nullptr), H5Sclose);
     Id plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     H5Pset_chunk(plist, 3, chunk);
     H5Pset_alloc_time(plist, H5D_ALLOC_TIME_INCR);
@@ -545,6 +546,19 @@ TEST_CASE("openPMD: malformed meshes are refused with the file and the object na
   s = FileSpec{};
   s.components[1].position = {0.0, 0.0, 1.5};
   refused("offset.h5", s, {"'/data/100/meshes/E/y' is offset by 1.5 cells", "along z"});
+
+  // Finite attributes whose product overflows: the offset between components was NaN, which
+  // passed the one-cell test and was converted to an integer (undefined behaviour).
+  s = FileSpec{};
+  s.grid_unit_si = 10.0;
+  s.offset[0] = 1e308;
+  refused("overflow.h5", s, {"'/data/100/meshes/E/x' has no finite offset from", "along x"});
+
+  // Extents cost nothing to claim: a component whose chunks were never written.
+  s = FileSpec{};
+  s.unwritten_e_y = true;
+  refused("unwritten.h5", s,
+          {"dataset '/data/100/meshes/E/y' declares 120 values but the file holds at most 0"});
 }
 
 TEST_CASE("openPMD: a dataset claiming 10^12 points is refused before any allocation", "[import]") {

@@ -1,5 +1,10 @@
 #include "host/outputs/comparison_group.h"
 
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
 
@@ -14,6 +19,16 @@ std::vector<double> read_series(hid_t group, const char* name, long long samples
                      " values, one per sample");
   }
   return h5::read_double_dataset(d);
+}
+
+// A count or outcome code stored as a number: converting NaN or 1e300 to an integer is
+// undefined, so it is checked as a double first.
+long long whole_number(double value, double largest, const std::string& what) {
+  if (!(value >= 0.0 && value <= largest && value == std::floor(value))) {
+    throw InputError(
+        fmt::format("/comparison/{}: {} is not a whole number from 0 to {}", what, value, largest));
+  }
+  return static_cast<long long>(value);
 }
 
 }  // namespace
@@ -67,8 +82,8 @@ ComparisonRecord read_comparison_group(hid_t file, long long samples) {
   r.median_velocity_difference_m_s =
       h5::read_double_attribute(group, "median_velocity_difference_m_s");
   r.max_velocity_difference_m_s = h5::read_double_attribute(group, "max_velocity_difference_m_s");
-  r.outcome_mismatches =
-      static_cast<long long>(h5::read_double_attribute(group, "outcome_mismatches"));
+  r.outcome_mismatches = whole_number(h5::read_double_attribute(group, "outcome_mismatches"),
+                                      static_cast<double>(samples), "outcome_mismatches");
   r.tolerance_median_relative_position =
       h5::read_double_attribute(group, "tolerance_median_relative_position");
   r.tolerance_outcome_mismatch_fraction =
@@ -79,8 +94,10 @@ ComparisonRecord read_comparison_group(hid_t file, long long samples) {
   r.agree = verdict == "agree";
   r.position_relative_difference = read_series(group, "position_relative_difference", samples);
   r.velocity_difference_m_s = read_series(group, "velocity_difference", samples);
-  for (double code : read_series(group, "cpu_outcome", samples))
-    r.cpu_outcome.push_back(static_cast<int>(code));
+  for (double code : read_series(group, "cpu_outcome", samples)) {
+    r.cpu_outcome.push_back(static_cast<int>(
+        whole_number(code, static_cast<double>(std::numeric_limits<int>::max()), "cpu_outcome")));
+  }
   return r;
 }
 

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +23,7 @@
 #include "host/model/campaign_loader.h"
 #include "host/outputs/comparison_group.h"
 #include "host/outputs/results_file.h"
+#include "host/outputs/results_file_reader.h"
 #include "tests/report/xml_check.h"
 #include "tests/support/campaign_fixture.h"
 #include "tests/support/temp_dir.h"
@@ -167,6 +170,34 @@ TEST_CASE("The report of a small campaign has every section and matches the resu
   CHECK(json["comparison"]["outcome_changes"][0]["cpu"] == "impact");
   CHECK(json["reproducibility"]["command_line"] == "eglider run 'report test.toml'");
   CHECK(json["summary"]["samples"] == 500);
+}
+
+// A /comparison group whose codes or count are not whole numbers: converting NaN or 1e300 to an
+// integer was undefined behaviour (found by fuzz_results_structured).
+TEST_CASE("A /comparison group with non-integer codes is refused", "[report][non-finite]") {
+  testing::TempDir dir("eglider-report");
+  const std::string results = dir.file("drift.h5");
+  const CampaignRun run = run_to_file(free_drift().str(), 20, results);
+  add_comparison(results, run);
+  {
+    const h5::Handle file = h5::open_file_update(results);
+    const h5::Handle codes = h5::open_dataset(file, "/comparison/cpu_outcome");
+    std::vector<double> values = h5::read_double_dataset(codes);
+    values.at(4) = std::numeric_limits<double>::quiet_NaN();
+    REQUIRE(H5Dwrite(codes, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0);
+  }
+  CHECK_THROWS_WITH(read_campaign_results(results),
+                    Catch::Contains("drift.h5") && Catch::Contains("/comparison/cpu_outcome") &&
+                        Catch::Contains("not a whole number"));
+  {
+    const h5::Handle file = h5::open_file_update(results);
+    const h5::Handle group = h5::open_group(file, "/comparison");
+    REQUIRE(H5Adelete(group, "outcome_mismatches") >= 0);
+    h5::write_double_attribute(group, "outcome_mismatches", 1e300);
+  }
+  CHECK_THROWS_WITH(
+      read_campaign_results(results),
+      Catch::Contains("/comparison/outcome_mismatches") && Catch::Contains("not a whole number"));
 }
 
 TEST_CASE("The SYNTHETIC banner appears when the field is synthetic", "[report]") {

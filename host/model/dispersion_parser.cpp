@@ -74,10 +74,14 @@ std::vector<double> read_components(const TomlTableReader& r, std::string_view k
     if (!exact)
       r.fail(key, kInexactIntegerDetail);
     values = {*exact};
-  } else if (auto numbers = array_numbers(node)) {
-    values = *numbers;
   } else {
-    r.fail(key, dimension == 1 ? "expected a number" : "expected a number or an array of numbers");
+    r.require_exact_elements(key, node);
+    const std::optional<std::vector<double>> numbers = array_numbers(node);
+    if (!numbers) {
+      r.fail(key,
+             dimension == 1 ? "expected a number" : "expected a number or an array of numbers");
+    }
+    values = *numbers;
   }
   if (values.size() != 1 && values.size() != dimension) {
     r.fail(key, dimension == 1
@@ -100,6 +104,7 @@ Matrix3 read_covariance(const TomlTableReader& r, const DispersionTarget& target
   if (rows == nullptr || rows->size() != 3)
     r.fail("covariance", shape);
   for (std::size_t i = 0; i < 3; ++i) {
+    r.require_exact_elements("covariance", *rows->get(i), fmt::format("row {}, ", i));
     const auto row = array_numbers(*rows->get(i));
     if (!row || row->size() != 3)
       r.fail("covariance", shape);
@@ -145,9 +150,10 @@ std::vector<double> read_values(const TomlTableReader& r, const DispersionTarget
         r.fail("values", shape);
       const std::optional<double> exact = exact_number(entry);
       if (!exact)
-        r.fail("values", kInexactIntegerDetail);
+        r.fail("values", fmt::format("element {}: {}", values.size(), kInexactIntegerDetail));
       values.push_back(*exact);
     } else {
+      r.require_exact_elements("values", entry, fmt::format("entry {}, ", values.size() / 3));
       const auto vector = array_numbers(entry);
       if (!vector || vector->size() != 3)
         r.fail("values", shape);

@@ -234,10 +234,23 @@ std::string TomlTableReader::required_string(std::string_view key) const {
   return *value;
 }
 
+void TomlTableReader::require_exact_elements(std::string_view key, const toml::node& array,
+                                             std::string_view where) const {
+  const auto* elements = array.as_array();
+  if (elements == nullptr)
+    return;
+  for (std::size_t i = 0; i < elements->size(); ++i) {
+    const toml::node& element = *elements->get(i);
+    if (element.is_integer() && !exact_number(element))
+      fail(key, fmt::format("{}element {}: {}", where, i, kInexactIntegerDetail));
+  }
+}
+
 std::optional<std::array<double, 3>> TomlTableReader::vector3(std::string_view key) const {
   const toml::node* value = node(key);
   if (value == nullptr)
     return std::nullopt;
+  require_exact_elements(key, *value);
   const std::optional<std::vector<double>> numbers = array_numbers(*value);
   if (!numbers || numbers->size() != 3)
     fail(key, "expected an array of 3 numbers");

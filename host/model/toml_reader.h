@@ -75,6 +75,11 @@ class TomlTableReader {
   [[noreturn]] void fail(std::string_view key, std::string_view detail) const;
   [[noreturn]] void fail_missing(std::string_view key, std::string_view why) const;
   [[noreturn]] void fail_missing(std::string_view key) const;
+  // Fails naming the key and the element ("element 2", or `where` + "element 2" inside a nested
+  // array, e.g. "row 1, ") when `array` holds an integer exact_number refuses; array_numbers
+  // alone only says the array is not all numbers.
+  void require_exact_elements(std::string_view key, const toml::node& array,
+                              std::string_view where = "") const;
 
  private:
   const KeySpec& spec(std::string_view key) const;

@@ -410,5 +410,33 @@ TEST_CASE("dispersion: the same target twice", "[campaign]") {
   });
 }
 
+// Integers no double holds exactly inside arrays: the message names the key and the element, as
+// it names the key of a scalar.
+TEST_CASE("an integer beyond 2^53 in an array names the key and the element", "[campaign]") {
+  const std::string inexact =
+      ": an integer beyond +-2^53 (9007199254740992) has no exact floating-point value";
+  const std::string position = "target = \"initial.position\"\ndistribution = \"normal\"\n";
+  const std::vector<Case> cases = {
+      {with_line(11, "position = [177.453, 9007199254740993, 0]"),
+       "bad.toml:11: initial.position: element 1" + inexact},
+      {with_line(11, "position = [177.453, 0, -9223372036854775808]"),
+       "bad.toml:11: initial.position: element 2" + inexact},
+      {with_dispersion(position + "mean = [0, 0, 9007199254740993]\nsigma = 1.0"),
+       "bad.toml:17: dispersion[1].mean: element 2" + inexact},
+      {with_dispersion(position + "covariance = [[1, 0, 0], [0, 9007199254740993, 0], [0, 0, 1]]"),
+       "bad.toml:17: dispersion[1].covariance: row 1, element 1" + inexact},
+      {with_dispersion("target = \"initial.position\"\ndistribution = \"list\"\n"
+                       "values = [[0, 0, 0], [0, 9007199254740993, 0]]"),
+       "bad.toml:17: dispersion[1].values: entry 1, element 1" + inexact},
+      {with_dispersion("target = \"spacecraft.mass\"\ndistribution = \"list\"\n"
+                       "values = [1.0, 9007199254740993]"),
+       "bad.toml:17: dispersion[1].values: element 1" + inexact},
+  };
+  for (const auto& [text, expected_start] : cases) {
+    INFO(text);
+    CHECK_THAT(error_message(text), Catch::StartsWith(expected_start));
+  }
+}
+
 }  // namespace
 }  // namespace eglider

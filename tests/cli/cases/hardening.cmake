@@ -103,6 +103,9 @@ eglider_cli_case(mass_beyond_2_53 CODE 2 ARGS validate ${EGLIDER_CLI_DATA}/huge_
 eglider_cli_case(radius_most_negative_integer CODE 2
                  ARGS validate ${EGLIDER_CLI_DATA}/most_negative_integer_radius.toml
                  STDERR "most_negative_integer_radius\\.toml:4: body\\.radius: an integer beyond")
+eglider_cli_case(position_element_beyond_2_53 CODE 2
+                 ARGS validate ${EGLIDER_CLI_DATA}/huge_integer_position.toml
+                 STDERR "huge_integer_position\\.toml:12: initial\\.position: element 1: an integer beyond \\+-2\\^53")
 
 # Messages.
 eglider_cli_case(unknown_command_named CODE 2 ARGS explode

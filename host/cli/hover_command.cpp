@@ -9,6 +9,7 @@
 
 #include "host/base/did_you_mean.h"
 #include "host/base/errors.h"
+#include "host/base/memory_limit.h"
 #include "host/cli/cli.h"
 #include "host/cli/option_values.h"
 #include "host/model/campaign_loader.h"
@@ -64,6 +65,20 @@ HoverCurveSettings range_of(const HoverOptions& o, const AnalysisModel& model) {
   return range;
 }
 
+// The campaign's curve and one per swept value, each --points rows (and a normalised Q/M per
+// row), are held at once: --points 1000000 with a thousand sweep values is about 10^11 bytes.
+void require_curves_memory(
+    int points, const std::vector<std::pair<HoverSweepParameter, std::vector<double>>>& requests) {
+  std::size_t sweep_values = 0;
+  for (const auto& request : requests)
+    sweep_values += request.second.size();
+  const double bytes = static_cast<double>(points) * static_cast<double>(1 + sweep_values) *
+                       static_cast<double>(sizeof(HoverRow) + sizeof(std::optional<double>));
+  require_memory(fmt::format("--points {} for the campaign's curve and {} --sweep values", points,
+                             sweep_values),
+                 bytes);
+}
+
 }  // namespace
 
 void add_hover_command(CLI::App& app, HoverOptions& o) {
@@ -96,6 +111,7 @@ int run_hover_command(const HoverOptions& o) {
                                      hover_sweep_name(requests.back().first)));
     }
   }
+  require_curves_memory(o.points, requests);
   const CampaignSettings settings = load_campaign_file(o.campaign_path);
   if (!o.out.empty())
     check_hdf5_output("--out", o.out, settings);

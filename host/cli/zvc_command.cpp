@@ -14,6 +14,7 @@
 #include "analysis/analysis_model.h"
 #include "analysis/zero_velocity_map.h"
 #include "host/base/errors.h"
+#include "host/base/memory_limit.h"
 #include "host/cli/cli.h"
 #include "host/cli/option_values.h"
 #include "host/model/campaign_choices.h"
@@ -200,6 +201,10 @@ int run_zvc_command(const ZvcOptions& o) {
     const std::array<int, 2> pixels = parse_resolution(o.resolution);
     map_settings.columns = pixels[0];
     map_settings.rows = pixels[1];
+    // The map holds U (a double) and a flag byte per pixel; 16384 x 16384 is 2.4 GiB.
+    require_memory(fmt::format("--resolution {}", o.resolution),
+                   (sizeof(double) + sizeof(unsigned char)) * static_cast<double>(pixels[0]) *
+                       static_cast<double>(pixels[1]));
   }
   const bool extent_given = !o.extent.empty();
   if (extent_given)

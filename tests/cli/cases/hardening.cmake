@@ -156,6 +156,16 @@ eglider_cli_case(field_nodes_beyond_memory CODE 2
                       --spacing 1 --max-memory 64M --out ${HARD_OUT}/big_field.h5
                  STDERR "a grid of 601 x 601 x 601 nodes needs [0-9]+ bytes"
                  NO_FILE ${HARD_OUT}/big_field.h5)
+eglider_cli_case(zvc_resolution_beyond_memory CODE 2
+                 ARGS zvc campaigns/default.toml --qm 1e-6 --resolution 16384,16384
+                      --max-memory 64M --out ${HARD_OUT}/big_map.h5
+                 STDERR "--resolution 16384,16384 needs [0-9]+ bytes .*memory limit of 67108864 bytes"
+                 NO_FILE ${HARD_OUT}/big_map.h5)
+eglider_cli_case(hover_sweep_beyond_memory CODE 2
+                 ARGS hover campaigns/default.toml --points 1000000 --sweep radius=0.1,0.2,0.3
+                      --max-memory 1M --out ${HARD_OUT}/big_hover.h5
+                 STDERR "--points 1000000 for the campaign's curve and 3 --sweep values needs [0-9]+ bytes .*memory limit of 1048576 bytes"
+                 NO_FILE ${HARD_OUT}/big_hover.h5)
 eglider_cli_case(validate_dev_zero CODE 2 ARGS validate /dev/zero
                  STDERR "campaign file '/dev/zero': larger than the limit of 1048576 bytes")
 eglider_cli_case(compare_beyond_memory CODE 2

@@ -60,6 +60,9 @@ file(GLOB EGLIDER_REPORT_HOST_TEST_SOURCES CONFIGURE_DEPENDS
 if(EGLIDER_REPORT_HOST_TEST_SOURCES)
   eglider_add_catch_test(report_host_tests SOURCES ${EGLIDER_REPORT_HOST_TEST_SOURCES}
                          LIBRARIES eglider_cli Boost::headers eglider_test_support)
+  # After the include file catch_discover_tests just added: ctest reads them in order.
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               ${CMAKE_CURRENT_SOURCE_DIR}/report/host/non_finite_timeouts.cmake)
 endif()
 
 add_subdirectory(cli)

@@ -2,6 +2,8 @@
 # Runs eglider's fuzz targets (docs/fuzzing.md) for SECONDS each and prints, per target, the
 # executions, the rate and what was found.
 #   scripts/fuzz.sh SECONDS [TARGET...]     targets: campaign native_field openpmd csv_field results
+#                                           native_field_structured openpmd_structured
+#                                           results_structured
 # Environment: FUZZ_BUILD_DIR (default build-fuzz; configured with clang++-14 if absent),
 # FUZZ_PARALLEL (targets run at once, default 1), FUZZ_RUNS (stop a target after this many
 # executions, default unbounded), FUZZ_KEEP_GOING=1 (libFuzzer's fork mode: record every crash,
@@ -11,7 +13,8 @@
 # and logs in FUZZ_BUILD_DIR/fuzz/logs/. Exit status 1 when any target found something.
 set -euo pipefail
 
-all_targets=(campaign native_field openpmd csv_field results)
+all_targets=(campaign native_field openpmd csv_field results native_field_structured
+  openpmd_structured results_structured)
 if [ $# -lt 1 ] || ! [[ "$1" =~ ^[0-9]+$ ]]; then
   echo "usage: scripts/fuzz.sh SECONDS [TARGET...] (targets: ${all_targets[*]})" >&2
   exit 2
@@ -86,7 +89,7 @@ executions() {
   echo "${n:-0}"
 }
 found=0
-printf '%-13s %12s %8s %8s %8s %6s %6s %5s %5s\n' target executions exec/s seconds crashes \
+printf '%-24s %12s %8s %8s %8s %6s %6s %5s %5s\n' target executions exec/s seconds crashes \
   hangs leaks ooms exit
 for t in "${targets[@]}"; do
   crashes=$(count "$t" crash)
@@ -94,7 +97,7 @@ for t in "${targets[@]}"; do
   leaks=$(count "$t" leak)
   ooms=$(count "$t" oom)
   read -r status elapsed <"$fuzz/logs/$t.status"
-  printf '%-13s %12s %8s %8s %8s %6s %6s %5s %5s\n' "$t" "$(executions "$t")" \
+  printf '%-24s %12s %8s %8s %8s %6s %6s %5s %5s\n' "$t" "$(executions "$t")" \
     "$(($(executions "$t") / (elapsed > 0 ? elapsed : 1)))" "$elapsed" \
     "$crashes" "$hangs" "$leaks" "$ooms" "$status"
   if [ "$status" != 0 ] || [ $((crashes + hangs + leaks + ooms)) -gt 0 ]; then

@@ -10,12 +10,19 @@ if(NOT EGLIDER_FUZZ)
   return()
 endif()
 
-set(EGLIDER_FUZZ_TARGETS campaign native_field openpmd csv_field results)
+# The *_structured targets decode the bytes into a well-formed HDF5 file (structured_hdf5.h);
+# the others feed the bytes to the loader as they are.
+set(EGLIDER_FUZZ_STRUCTURED native_field_structured openpmd_structured results_structured)
+set(EGLIDER_FUZZ_TARGETS campaign native_field openpmd csv_field results
+                         ${EGLIDER_FUZZ_STRUCTURED})
 set(EGLIDER_FUZZ_LIBRARY_campaign eglider_model)
 set(EGLIDER_FUZZ_LIBRARY_native_field eglider_fields)
 set(EGLIDER_FUZZ_LIBRARY_openpmd eglider_fields)
 set(EGLIDER_FUZZ_LIBRARY_csv_field eglider_fields)
 set(EGLIDER_FUZZ_LIBRARY_results eglider_outputs)
+set(EGLIDER_FUZZ_LIBRARY_native_field_structured eglider_fields)
+set(EGLIDER_FUZZ_LIBRARY_openpmd_structured eglider_fields)
+set(EGLIDER_FUZZ_LIBRARY_results_structured eglider_outputs)
 
 # The seed corpus is generated, not committed: campaigns and CSV copied from the tree, HDF5
 # files written by eglider itself (and openPMD files by eglider_fuzz_openpmd_seed). Seeds can
@@ -40,6 +47,10 @@ endif()
 foreach(target IN LISTS EGLIDER_FUZZ_TARGETS)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE ${EGLIDER_FUZZ_LIBRARY_${target}})
+  if(target IN_LIST EGLIDER_FUZZ_STRUCTURED)
+    target_sources(fuzz_${target} PRIVATE structured_hdf5.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE hdf5::hdf5)
+  endif()
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   add_dependencies(eglider_fuzz fuzz_${target})
 endforeach()
@@ -54,12 +65,13 @@ add_test(NAME fuzz:seeds
 set_tests_properties(fuzz:seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
 
 # A few seconds per target: enough to catch a loader change that crashes on its own shipped
-# files or their first mutations; the long runs are scripts/fuzz.sh. The HDF5 targets only replay
-# their seeds here: mutated HDF5 bytes reach faults of the HDF5 library itself (hangs, absurd
-# allocations) within a few hundred inputs (docs/fuzzing.md), which would make CI fail at random
-# for no change of eglider's.
+# files or their first mutations; the long runs are scripts/fuzz.sh. The raw-byte HDF5 targets
+# only replay their seeds here: mutated HDF5 bytes reach faults of the HDF5 library itself (hangs,
+# absurd allocations) within a few hundred inputs (docs/fuzzing.md), which would make CI fail at
+# random for no change of eglider's. The structured targets write only well-formed files, so
+# they mutate (from the empty input, a valid file).
 set(EGLIDER_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds per fuzz target in the ctest smoke run")
-set(EGLIDER_FUZZ_MUTATE campaign csv_field)
+set(EGLIDER_FUZZ_MUTATE campaign csv_field ${EGLIDER_FUZZ_STRUCTURED})
 foreach(target IN LISTS EGLIDER_FUZZ_TARGETS)
   if(target IN_LIST EGLIDER_FUZZ_MUTATE)
     set(mode mutate)

@@ -7,7 +7,9 @@ foreach(var EGLIDER OPENPMD_SEED SOURCE_DIR CORPUS_DIR)
   endif()
 endforeach()
 file(REMOVE_RECURSE ${CORPUS_DIR})
-foreach(target campaign native_field openpmd csv_field results)
+# The structured targets start from the empty input (a valid file): their seed folders stay empty.
+foreach(target campaign native_field openpmd csv_field results native_field_structured
+               openpmd_structured results_structured)
   file(MAKE_DIRECTORY ${CORPUS_DIR}/${target})
 endforeach()
 

@@ -11,8 +11,10 @@ namespace eglider::fuzz {
 namespace {
 
 // Departures are rarer than the expected value: a byte picks one of kChoices outcomes, and only
-// the first few are departures, so most objects of a mutated input are still as expected.
-constexpr unsigned kChoices = 16;
+// the first few are departures, so that a random byte seldom breaks an object and most inputs
+// reach deep into the loader (with 16 outcomes, 9 in 10 inputs were refused at the first few
+// objects).
+constexpr unsigned kChoices = 64;
 constexpr hsize_t kMaxOtherExtent = 7;  // other shapes stay small: thousands of execs/s
 constexpr hsize_t kHugeExtent = hsize_t{1} << 28;
 
@@ -225,7 +227,7 @@ void StructuredFile::string_attribute(hid_t object, const std::string& attribute
   const hid_t type = string_type(variable, value.size() + (pick(2) == 1 ? 0 : 1));
   if (pick(4) == 1)
     H5Tset_cset(type, H5T_CSET_UTF8);
-  if (pick(4) == 1)
+  if (pick(16) == 1)
     H5Tset_strpad(type, H5T_STR_SPACEPAD);
   const hid_t space = H5Screate(H5S_SCALAR);
   const char* pointer = value.c_str();
@@ -252,7 +254,7 @@ void StructuredFile::strings_attribute(hid_t object, const std::string& attribut
       break;
   }
   std::vector<std::string> values = expected;
-  if (pick(4) == 1)
+  if (pick(16) == 1)
     values.resize(pick(5));
   for (std::string& v : values)
     v = text(v);

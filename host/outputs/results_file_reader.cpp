@@ -1,5 +1,6 @@
 #include "host/outputs/results_file_reader.h"
 
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -77,9 +78,12 @@ void read_samples_group(hid_t file, CampaignResults& r) {
   r.outcome_names = split_names(h5::read_string_attribute(outcome, "names"));
   r.counts.assign(r.outcome_names.size(), 0);
   for (double code : h5::read_double_dataset(outcome)) {
-    const int k = static_cast<int>(code);
-    if (k < 0 || k >= static_cast<int>(r.outcome_names.size()) || k != code)
+    // Checked as a double first: converting NaN or 1e10 to int is undefined.
+    if (!(code >= 0.0 && code < static_cast<double>(r.outcome_names.size())) ||
+        code != std::floor(code)) {
       throw InputError(fmt::format("/samples/outcome: code {:g} has no name", code));
+    }
+    const int k = static_cast<int>(code);
     r.outcome.push_back(k);
     ++r.counts[k];
   }

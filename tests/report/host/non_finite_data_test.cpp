@@ -101,5 +101,41 @@ TEST_CASE("A report over NaN hold times and infinite parameters finishes and say
   CHECK(html.find("Non-finite parameter values") != std::string::npos);
 }
 
+// /samples/outcome rewritten as doubles that no code is: refused, naming the dataset and the
+// value, before any conversion to an integer (undefined for NaN or 1e10).
+TEST_CASE("Outcome codes that are not whole numbers of a named outcome are refused",
+          "[report][non-finite]") {
+  testing::TempDir dir("eglider-outcome-codes");
+  const std::string toml =
+      testing::CampaignToml::minimal()
+          .set("campaign", {{"name", "codes"}, {"seed", 3}, {"backend", "cpu"}})
+          .set("propagation", {{"integrator", "rk4"}, {"step", 50.0}, {"duration", 500.0}})
+          .str();
+  const CampaignSettings settings = parse_campaign_toml(toml, "codes.toml");
+  RunRequest request;
+  request.backend = BackendChoice::kCpu;
+  request.samples = 8;
+  request.seed = settings.campaign.seed;
+  const CampaignRun run = run_campaign(settings, request, nullptr);
+  for (const double bad : {kNaN, 1e10, -1.0, 2.5, 7.0}) {
+    const std::string results = dir.file("codes.h5");
+    write_results_file(results, settings, run.field.data.get(), run.outputs, run.summary, run.info);
+    {
+      h5::Handle file = h5::open_file_update(results);
+      h5::Handle samples = h5::open_group(file, "/samples");
+      const std::string names =
+          h5::read_string_attribute(h5::open_dataset(file, "/samples/outcome"), "names");
+      h5::remove_link(samples, "outcome");
+      std::vector<double> codes(8, 0.0);
+      codes[3] = bad;
+      h5::Handle d = h5::write_double_dataset(samples, "outcome", {8}, codes.data());
+      h5::write_string_attribute(d, "names", names);
+    }
+    INFO("code " << bad);
+    CHECK_THROWS_WITH(write_report(results, {}),
+                      Catch::Contains("/samples/outcome: code") && Catch::Contains("has no name"));
+  }
+}
+
 }  // namespace
 }  // namespace eglider

@@ -8,6 +8,7 @@
 #include "host/base/atomic_file.h"
 #include "host/base/output_paths.h"
 #include "host/cli/cli.h"
+#include "host/cli/outcome_json.h"
 #include "host/outputs/results_merge.h"
 
 namespace eglider {
@@ -30,13 +31,10 @@ int run_merge_command(const MergeOptions& o) {
   const MergedResults merged = merge_results_files(o.shards, o.out, o.command_line);
   const OutcomeSummary& s = merged.summary;
   if (o.json) {
-    nlohmann::ordered_json outcomes;
-    for (int k = 0; k < kSampleOutcomeCount; ++k)
-      outcomes[sample_outcome_name(static_cast<SampleOutcome>(k))] = s.counts[k];
     nlohmann::ordered_json json;
     json["samples"] = s.samples;
     json["shards"] = merged.shards;
-    json["outcomes"] = outcomes;
+    json["outcomes"] = outcome_counts_json(s);
     json["hold_probability"] = s.hold_probability.estimate;
     json["output"] = o.out;
     std::cout << json.dump(2) << '\n';

@@ -24,6 +24,7 @@
 #include "host/campaign/streamed_run.h"
 #include "host/cli/cli.h"
 #include "host/cli/option_values.h"
+#include "host/cli/outcome_json.h"
 #include "host/cli/progress_reporter.h"
 #include "host/engine/campaign_runner.h"
 #include "host/model/campaign_choices.h"
@@ -39,14 +40,11 @@ namespace {
 
 nlohmann::ordered_json summary_json(const OutcomeSummary& summary, const RunInfo& info,
                                     const std::string& output) {
-  nlohmann::ordered_json outcomes;
-  for (int k = 0; k < kSampleOutcomeCount; ++k)
-    outcomes[sample_outcome_name(static_cast<SampleOutcome>(k))] = summary.counts[k];
   nlohmann::ordered_json json;
   json["samples"] = summary.samples;
   json["backend"] = info.backend;
   json["device"] = info.device;
-  json["outcomes"] = outcomes;
+  json["outcomes"] = outcome_counts_json(summary);
   json["hold_probability"] = summary.hold_probability.estimate;
   json["hold_probability_ci95"] = {summary.hold_probability.low, summary.hold_probability.high};
   json["runtime_s"] = info.runtime_s;

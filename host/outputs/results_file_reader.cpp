@@ -1,6 +1,7 @@
 #include "host/outputs/results_file_reader.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -153,8 +154,19 @@ std::string CampaignResults::campaign_name() const {
 
 ResultsFileState read_results_state(const std::string& path) {
   h5::Handle file = h5::open_file_read(path);
+  // Counts and indices are whole numbers from 0 to 2^53 (an attribute past that, NaN or
+  // fractional, is refused before any conversion to an integer, which would be undefined).
+  const auto whole = [](const std::string& name, double value) {
+    constexpr double kLargest = 9007199254740992.0;  // 2^53
+    if (!(value >= 0.0 && value <= kLargest) || value != std::floor(value)) {
+      throw InputError(
+          fmt::format("attribute {}: {:g} is not a whole number from 0 to 2^53", name, value));
+    }
+    return static_cast<long long>(value);
+  };
   const auto number = [&](const char* name, double otherwise) {
-    return h5::has_attribute(file, name) ? h5::read_double_attribute(file, name) : otherwise;
+    return whole(name,
+                 h5::has_attribute(file, name) ? h5::read_double_attribute(file, name) : otherwise);
   };
   ResultsFileState state;
   try {
@@ -162,16 +174,27 @@ ResultsFileState read_results_state(const std::string& path) {
     id.campaign_hash = optional_string(file, "campaign_hash");
     id.seed = std::stoull(h5::read_string_attribute(file, "seed"));
     id.eglider_version = h5::read_string_attribute(file, "eglider_version");
-    const double samples = h5::read_double_attribute(h5::open_group(file, "summary"), "samples");
-    id.campaign_samples = static_cast<long long>(number("campaign_samples", samples));
-    id.first_sample = static_cast<long long>(number("first_sample", 0.0));
-    id.sample_count = static_cast<long long>(number("sample_count", samples));
-    state.complete = number("complete", 1.0) != 0.0;
-    state.committed_samples =
-        static_cast<long long>(number("committed_samples", static_cast<double>(id.sample_count)));
-    id.chunk_samples = static_cast<long long>(number("chunk_samples", 0.0));
-    id.shard_index = static_cast<int>(number("shard_index", 0.0));
-    id.shard_count = static_cast<int>(number("shard_count", 1.0));
+    const double samples = static_cast<double>(whole(
+        "summary/samples", h5::read_double_attribute(h5::open_group(file, "summary"), "samples")));
+    id.campaign_samples = number("campaign_samples", samples);
+    id.first_sample = number("first_sample", 0.0);
+    id.sample_count = number("sample_count", samples);
+    state.complete = h5::has_attribute(file, "complete")
+                         ? h5::read_double_attribute(file, "complete") != 0.0
+                         : true;
+    state.committed_samples = number("committed_samples", static_cast<double>(id.sample_count));
+    id.chunk_samples = number("chunk_samples", 0.0);
+    const long long shard_index = number("shard_index", 0.0);
+    const long long shard_count = number("shard_count", 1.0);
+    if (shard_count < 1 || shard_count > std::numeric_limits<int>::max() ||
+        shard_index >= shard_count) {
+      throw InputError(
+          fmt::format("attributes shard_index {} and shard_count {}: need 0 <= "
+                      "index < count <= {}",
+                      shard_index, shard_count, std::numeric_limits<int>::max()));
+    }
+    id.shard_index = static_cast<int>(shard_index);
+    id.shard_count = static_cast<int>(shard_count);
   } catch (const InputError& e) {
     throw InputError("'" + path + "': " + e.what());
   } catch (const std::exception&) {

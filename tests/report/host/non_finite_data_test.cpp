@@ -18,6 +18,7 @@
 #include "host/engine/campaign_runner.h"
 #include "host/model/campaign_loader.h"
 #include "host/outputs/results_file.h"
+#include "host/outputs/results_file_reader.h"
 #include "tests/support/campaign_fixture.h"
 #include "tests/support/temp_dir.h"
 
@@ -134,6 +135,36 @@ TEST_CASE("Outcome codes that are not whole numbers of a named outcome are refus
     INFO("code " << bad);
     CHECK_THROWS_WITH(write_report(results, {}),
                       Catch::Contains("/samples/outcome: code") && Catch::Contains("has no name"));
+  }
+}
+
+// The counts and indices of the root (what --resume and merge compare) must be whole numbers:
+// a NaN, infinite, negative, fractional or huge one is refused, naming the attribute, before any
+// conversion to an integer (found by fuzz_results_structured: -inf campaign_samples).
+TEST_CASE("Results counts that are not whole numbers are refused", "[report][non-finite]") {
+  testing::TempDir dir("eglider-results-counts");
+  const std::string toml =
+      testing::CampaignToml::minimal()
+          .set("campaign", {{"name", "counts"}, {"seed", 3}, {"backend", "cpu"}})
+          .set("propagation", {{"integrator", "rk4"}, {"step", 50.0}, {"duration", 500.0}})
+          .str();
+  const CampaignSettings settings = parse_campaign_toml(toml, "counts.toml");
+  RunRequest request;
+  request.backend = BackendChoice::kCpu;
+  request.samples = 8;
+  request.seed = settings.campaign.seed;
+  const CampaignRun run = run_campaign(settings, request, nullptr);
+  for (const char* attribute : {"campaign_samples", "committed_samples", "chunk_samples"}) {
+    for (const double bad : {-kInf, kNaN, -8.0, 2.5, 1e300}) {
+      const std::string results = dir.file("counts.h5");
+      write_results_file(results, settings, run.field.data.get(), run.outputs, run.summary,
+                         run.info);
+      h5::set_double_attribute(h5::open_file_update(results), attribute, bad);
+      INFO(attribute << " = " << bad);
+      CHECK_THROWS_WITH(read_results_state(results),
+                        Catch::Contains(std::string("attribute ") + attribute) &&
+                            Catch::Contains("is not a whole number"));
+    }
   }
 }
 

@@ -102,22 +102,33 @@ TEST_CASE("A report over NaN hold times and infinite parameters finishes and say
   CHECK(html.find("Non-finite parameter values") != std::string::npos);
 }
 
+// Eight samples of a short RK4 campaign on the CPU, for the tests that then damage its file.
+struct SmallRun {
+  CampaignSettings settings = parse_campaign_toml(
+      testing::CampaignToml::minimal()
+          .set("campaign", {{"name", "small"}, {"seed", 3}, {"backend", "cpu"}})
+          .set("propagation", {{"integrator", "rk4"}, {"step", 50.0}, {"duration", 500.0}})
+          .str(),
+      "small.toml");
+  CampaignRun run = run_campaign(settings, request(), nullptr);
+
+  RunRequest request() const {
+    RunRequest r;
+    r.backend = BackendChoice::kCpu;
+    r.samples = 8;
+    r.seed = settings.campaign.seed;
+    return r;
+  }
+};
+
 // /samples/outcome rewritten as doubles that no code is: refused, naming the dataset and the
 // value, before any conversion to an integer (undefined for NaN or 1e10).
 TEST_CASE("Outcome codes that are not whole numbers of a named outcome are refused",
           "[report][non-finite]") {
   testing::TempDir dir("eglider-outcome-codes");
-  const std::string toml =
-      testing::CampaignToml::minimal()
-          .set("campaign", {{"name", "codes"}, {"seed", 3}, {"backend", "cpu"}})
-          .set("propagation", {{"integrator", "rk4"}, {"step", 50.0}, {"duration", 500.0}})
-          .str();
-  const CampaignSettings settings = parse_campaign_toml(toml, "codes.toml");
-  RunRequest request;
-  request.backend = BackendChoice::kCpu;
-  request.samples = 8;
-  request.seed = settings.campaign.seed;
-  const CampaignRun run = run_campaign(settings, request, nullptr);
+  const SmallRun small;
+  const CampaignSettings& settings = small.settings;
+  const CampaignRun& run = small.run;
   for (const double bad : {kNaN, 1e10, -1.0, 2.5, 7.0}) {
     const std::string results = dir.file("codes.h5");
     write_results_file(results, settings, run.field.data.get(), run.outputs, run.summary, run.info);
@@ -143,17 +154,9 @@ TEST_CASE("Outcome codes that are not whole numbers of a named outcome are refus
 // conversion to an integer (found by fuzz_results_structured: -inf campaign_samples).
 TEST_CASE("Results counts that are not whole numbers are refused", "[report][non-finite]") {
   testing::TempDir dir("eglider-results-counts");
-  const std::string toml =
-      testing::CampaignToml::minimal()
-          .set("campaign", {{"name", "counts"}, {"seed", 3}, {"backend", "cpu"}})
-          .set("propagation", {{"integrator", "rk4"}, {"step", 50.0}, {"duration", 500.0}})
-          .str();
-  const CampaignSettings settings = parse_campaign_toml(toml, "counts.toml");
-  RunRequest request;
-  request.backend = BackendChoice::kCpu;
-  request.samples = 8;
-  request.seed = settings.campaign.seed;
-  const CampaignRun run = run_campaign(settings, request, nullptr);
+  const SmallRun small;
+  const CampaignSettings& settings = small.settings;
+  const CampaignRun& run = small.run;
   for (const char* attribute : {"campaign_samples", "committed_samples", "chunk_samples"}) {
     for (const double bad : {-kInf, kNaN, -8.0, 2.5, 1e300}) {
       const std::string results = dir.file("counts.h5");

@@ -161,7 +161,10 @@ ZeroVelocityMap compute_zero_velocity_map(const AnalysisModel& model, double cha
   const DynamicsModel dynamics = with_charge_to_mass(model.dynamics, charge_to_mass_C_kg);
 
   std::string gpu_name;
-  const bool gpu = use_gpu_backend(settings.backend, &gpu_name);
+  // The GPU map reads the model from device memory, where no polyhedron is copied yet: a
+  // polyhedron body's map runs on the CPU.
+  const bool gpu = use_gpu_backend(settings.backend, &gpu_name) &&
+                   dynamics.gravity.kind != GravityModelKind::kPolyhedron;
   const auto start = std::chrono::steady_clock::now();
   if (gpu) {
     evaluate_gpu(model, dynamics, &map);

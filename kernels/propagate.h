@@ -77,7 +77,7 @@ EGLIDER_HD bool resolve_events(const Rhs& f, const EventSettings& ev, double t0,
                                const StateVector<N>& y1, const Interpolant& interp,
                                PropagationResult<N>& result) {
   const Vec3 r1 = position_m(y1);
-  const bool impact = impact_function_m(ev, r1) <= 0.0;
+  const bool impact = f.surface_altitude_m(ev.body_radius_m, r1) <= 0.0;
   const bool escape = escape_function_m(ev, r1) <= 0.0;
   const bool left = ev.field_boundary_terminal && f.field_domain_distance_m(r1) <= 0.0;
   if (!impact && !escape && !left)
@@ -93,8 +93,9 @@ EGLIDER_HD bool resolve_events(const Rhs& f, const EventSettings& ev, double t0,
       kind = candidate;
     }
   };
-  consider(impact, EventKind::kImpact,
-           [&](const StateVector<N>& s) { return impact_function_m(ev, position_m(s)); });
+  consider(impact, EventKind::kImpact, [&](const StateVector<N>& s) {
+    return f.surface_altitude_m(ev.body_radius_m, position_m(s));
+  });
   consider(escape, EventKind::kEscape,
            [&](const StateVector<N>& s) { return escape_function_m(ev, position_m(s)); });
   consider(left, EventKind::kLeftField,
@@ -127,7 +128,7 @@ EGLIDER_HD bool starts_in_event(const Rhs& f, const EventSettings& ev, const Sta
     return true;
   }
   EventKind kind;
-  if (impact_function_m(ev, r0) <= 0.0) {
+  if (f.surface_altitude_m(ev.body_radius_m, r0) <= 0.0) {
     kind = EventKind::kImpact;
   } else if (escape_function_m(ev, r0) <= 0.0) {
     kind = EventKind::kEscape;

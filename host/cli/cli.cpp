@@ -13,6 +13,7 @@
 #include "host/base/memory_limit.h"
 #include "host/base/shell_quote.h"
 #include "host/campaign/ranks.h"
+#include "host/cli/body_command.h"
 #include "host/cli/compare_command.h"
 #include "host/cli/equilibria_command.h"
 #include "host/cli/field_command.h"
@@ -82,6 +83,8 @@ int run_cli(int argc, char** argv) {
   add_report_command(app, report);
   MergeOptions merge;
   add_merge_command(app, merge);
+  BodyOptions body;
+  add_body_command(app, body);
   // Results files record how they were made, so a report can show the command to rerun.
   run.command_line = compare.command_line = merge.command_line = quoted_command_line(argc, argv);
   if (const auto message = unknown_command_message(app, argc, argv)) {
@@ -118,6 +121,8 @@ int run_cli(int argc, char** argv) {
       return run_report_command(report);
     if (app.got_subcommand("merge"))
       return run_merge_command(merge);
+    if (app.got_subcommand("body"))
+      return run_body_command(app, body);
   } catch (const InputError& e) {
     // Under mpirun every rank fails alike (Ranks::on_root); rank 0 alone says why.
     if (launched_rank() == 0)

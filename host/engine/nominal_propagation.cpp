@@ -37,8 +37,10 @@ NominalTrajectory propagate_nominal(const CampaignSettings& settings, long long 
   trajectory.result = std::visit(
       [&](const auto& field) {
         using Field = std::decay_t<decltype(field)>;
-        const TranslationalRhs<Field> rhs{model, field};
-        return propagate(rhs, propagation, initial, recorder);
+        return with_gravity_kind(model.gravity.kind, [&](auto gravity) {
+          const TranslationalRhs<Field, decltype(gravity)::value> rhs{model, field};
+          return propagate(rhs, propagation, initial, recorder);
+        });
       },
       field.sampler);
   if (record_every > 0 &&

@@ -35,8 +35,11 @@ std::vector<SampleTrajectory> record_trajectories(const EngineSettings& settings
     const auto run = std::visit(
         [&](const auto& sampler) {
           using Field = std::decay_t<decltype(sampler)>;
-          const TranslationalRhs<Field> rhs{setup.model, scaled(sampler, setup.field_scale)};
-          return propagate(rhs, settings.propagation, setup.initial, recorder);
+          return with_gravity_kind(setup.model.gravity.kind, [&](auto gravity) {
+            const TranslationalRhs<Field, decltype(gravity)::value> rhs{
+                setup.model, scaled(sampler, setup.field_scale)};
+            return propagate(rhs, settings.propagation, setup.initial, recorder);
+          });
         },
         field.sampler);
     if (trajectory.t_s.empty() || trajectory.t_s.back() != run.t_final_s) {

@@ -8,6 +8,10 @@ namespace eglider {
 
 inline constexpr ChoiceTable<BackendChoice, 3> kBackendChoices{
     {{"auto", BackendChoice::kAuto}, {"gpu", BackendChoice::kGpu}, {"cpu", BackendChoice::kCpu}}};
+inline constexpr ChoiceTable<GravityChoice, 2> kGravityChoices{
+    {{"point", GravityChoice::kPoint}, {"polyhedron", GravityChoice::kPolyhedron}}};
+inline constexpr ChoiceTable<ShapeUnits, 2> kShapeUnitsChoices{
+    {{"km", ShapeUnits::kKilometre}, {"m", ShapeUnits::kMetre}}};
 inline constexpr ChoiceTable<OrbitModelChoice, 2> kOrbitModelChoices{
     {{"cw", OrbitModelChoice::kCw}, {"full", OrbitModelChoice::kFull}}};
 inline constexpr ChoiceTable<SrpChoice, 2> kSrpChoices{

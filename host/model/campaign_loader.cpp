@@ -15,7 +15,10 @@
 #include "host/model/campaign_choices.h"
 #include "host/model/dispersion_parser.h"
 #include "host/model/dispersion_plan_factory.h"
+#include "host/model/shape_store.h"
 #include "host/model/toml_reader.h"
+#include "kernels/physics/constants.h"
+#include "kernels/physics/polyhedron.h"
 
 namespace eglider {
 namespace {
@@ -40,6 +43,9 @@ const std::vector<KeySpec> kBodyKeys{
     {"mu", "gravitational parameter, m^3/s^2"},
     {"radius", "body radius, m"},
     {"gravity", "gravity model"},
+    {"shape_file", "shape model file (.obj or .tab), for gravity = polyhedron"},
+    {"shape_units", "unit of the shape file's coordinates: km or m"},
+    {"density_kg_m3", "bulk density, kg/m^3, for gravity = polyhedron"},
 };
 const std::vector<KeySpec> kOrbitKeys{
     {"model", "cw or full"},
@@ -177,15 +183,60 @@ CampaignSection parse_campaign(const TomlTableReader& r) {
   return c;
 }
 
+std::string resolve_relative_to(const std::string& campaign_path, const std::string& file) {
+  const std::filesystem::path path(file);
+  if (path.is_absolute())
+    return file;
+  return (std::filesystem::path(campaign_path).parent_path() / path).lexically_normal().string();
+}
+
+// gravity = "polyhedron": the shape is read and checked here, so that `eglider validate` refuses
+// a bad mesh, and mu and the density are resolved from each other through its volume.
+void parse_polyhedron_body(const TomlTableReader& r, BodySection& b) {
+  b.shape_file = resolve_relative_to(r.source(), r.required_string("shape_file"));
+  if (!r.has("shape_units"))
+    r.fail_missing("shape_units", "with gravity = \"polyhedron\": \"km\" or \"m\"");
+  b.shape_units = read_choice(r, "shape_units", kShapeUnitsChoices, ShapeUnits::kMetre);
+  const bool has_mu = r.has("mu"), has_density = r.has("density_kg_m3");
+  if (has_mu && has_density)
+    r.fail("density_kg_m3",
+           "give body.mu or body.density_kg_m3, not both: the shape's volume links them");
+  if (!has_mu && !has_density)
+    r.fail_missing("mu",
+                   "with gravity = \"polyhedron\": body.mu (m^3/s^2) or "
+                   "body.density_kg_m3");
+  std::shared_ptr<const PolyhedronData> shape;
+  try {
+    shape = load_polyhedron(b.shape_file, b.shape_units);
+  } catch (const InputError& e) {
+    r.fail("shape_file", e.what());
+  }
+  const double g_volume = constants::kGravitationalConstant_m3_kg_s2 * shape->volume_m3;
+  if (has_density) {
+    b.density_kg_m3 = r.required_number("density_kg_m3");
+    check_positive(r, "density_kg_m3", b.density_kg_m3, "kg/m^3");
+    b.mu_m3_s2 = g_volume * b.density_kg_m3;
+  } else {
+    b.mu_m3_s2 = r.required_number("mu");
+    check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
+    b.density_kg_m3 = b.mu_m3_s2 / g_volume;
+  }
+}
+
 BodySection parse_body(const TomlTableReader& r) {
-  BodySection b;
-  b.mu_m3_s2 = r.required_number("mu");
-  check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
+  BodySection b{};
+  b.gravity = read_choice(r, "gravity", kGravityChoices, GravityChoice::kPoint);
   b.radius_m = r.required_number("radius");
   check_positive(r, "radius", b.radius_m, "m");
-  // Only point-mass gravity exists so far; the key is there so that files name their model.
-  r.choice("gravity", {"point"});
-  b.gravity = "point";
+  if (b.gravity == GravityChoice::kPolyhedron) {
+    parse_polyhedron_body(r, b);
+    return b;
+  }
+  for (const char* key : {"shape_file", "shape_units", "density_kg_m3"})
+    if (r.has(key))
+      r.fail(key, "only valid with body.gravity = \"polyhedron\"");
+  b.mu_m3_s2 = r.required_number("mu");
+  check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
   return b;
 }
 
@@ -271,13 +322,6 @@ void check_source_key(const TomlTableReader& r, std::string_view key, FieldSourc
     r.fail(key, fmt::format("only valid with field.source = \"{}\" (field.source is \"{}\")",
                             needed_name, choice_name(kFieldSourceChoices, source)));
   }
-}
-
-std::string resolve_relative_to(const std::string& campaign_path, const std::string& file) {
-  const std::filesystem::path path(file);
-  if (path.is_absolute())
-    return file;
-  return (std::filesystem::path(campaign_path).parent_path() / path).lexically_normal().string();
 }
 
 nlohmann::json toml_to_json(const toml::node& node) {
@@ -419,7 +463,14 @@ InitialSection parse_initial(const TomlTableReader& r, const BodySection& body,
   InitialSection i;
   i.position_m = r.required_vector3("position");
   const double distance = norm(i.position_m);
-  if (distance <= body.radius_m) {
+  if (body.gravity == GravityChoice::kPolyhedron) {
+    const auto shape = load_polyhedron(body.shape_file, body.shape_units);
+    const Vec3 r0{i.position_m[0], i.position_m[1], i.position_m[2]};
+    const double altitude = polyhedron_signed_distance_m(polyhedron_view(*shape, 1.0), r0);
+    if (altitude <= 0.0)
+      r.fail("position", fmt::format("must lie outside the shape model: {} m inside '{}'",
+                                     -altitude, body.shape_file));
+  } else if (distance <= body.radius_m) {
     r.fail("position", fmt::format("must lie outside the body: |position| = {} m is not > "
                                    "body.radius = {} m",
                                    distance, body.radius_m));
@@ -530,6 +581,8 @@ std::vector<InputFile> campaign_input_files(const CampaignSettings& settings) {
     inputs.push_back({"campaign file", settings.source_path});
   if (settings.field.source == FieldSourceChoice::kFile)
     inputs.push_back({"field file", settings.field.file});
+  if (settings.body.gravity == GravityChoice::kPolyhedron)
+    inputs.push_back({"shape file", settings.body.shape_file});
   return inputs;
 }
 

@@ -11,6 +11,8 @@
 namespace eglider {
 
 enum class BackendChoice { kAuto, kGpu, kCpu };
+enum class GravityChoice { kPoint, kPolyhedron };
+enum class ShapeUnits { kKilometre, kMetre };
 enum class OrbitModelChoice { kCw, kFull };
 enum class SrpChoice { kNone, kCannonball };
 enum class ShadowChoice { kNone, kCylindrical, kConical };
@@ -31,9 +33,14 @@ struct CampaignSection {
 };
 
 struct BodySection {
-  double mu_m3_s2;
+  double mu_m3_s2;  // for a polyhedron given by its density: G rho V
   double radius_m;
-  std::string gravity;  // "point"
+  GravityChoice gravity;
+  // gravity = "polyhedron": the shape model (resolved relative to the campaign file), the unit of
+  // its coordinates, and the density (given, or mu / (G V) from the mesh volume V).
+  std::string shape_file;
+  ShapeUnits shape_units;
+  double density_kg_m3;
 };
 
 struct OrbitSection {

@@ -78,8 +78,14 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
                       {"samples", s.campaign.samples},
                       {"seed", s.campaign.seed},
                       {"backend", choice_name(kBackendChoices, s.campaign.backend)}};
-  json["body"] = {
-      {"mu", s.body.mu_m3_s2}, {"radius", s.body.radius_m}, {"gravity", s.body.gravity}};
+  json["body"] = {{"mu", s.body.mu_m3_s2},
+                  {"radius", s.body.radius_m},
+                  {"gravity", choice_name(kGravityChoices, s.body.gravity)}};
+  if (s.body.gravity == GravityChoice::kPolyhedron) {
+    json["body"]["shape_file"] = s.body.shape_file;
+    json["body"]["shape_units"] = choice_name(kShapeUnitsChoices, s.body.shape_units);
+    json["body"]["density_kg_m3"] = s.body.density_kg_m3;
+  }
   // period_days null: the mean motion comes from Kepler's third law.
   json["orbit"] = {{"model", choice_name(kOrbitModelChoices, s.orbit.model)},
                    {"semi_major_axis_au", s.orbit.semi_major_axis_au},

@@ -6,6 +6,7 @@
 #include "fields/synthetic/synthetic_grid.h"
 #include "fields/synthetic/synthetic_registry.h"
 #include "host/base/errors.h"
+#include "host/model/shape_store.h"
 #include "kernels/physics/constants.h"
 
 namespace eglider {
@@ -26,7 +27,14 @@ DynamicsModel make_dynamics_model(const CampaignSettings& s) {
   model.frame.kind = s.orbit.model == OrbitModelChoice::kCw ? FrameModelKind::kClohessyWiltshire
                                                             : FrameModelKind::kFullEccentric;
   model.frame.orbit = make_heliocentric_orbit(s.orbit);
-  model.gravity = {GravityModelKind::kPointMass, s.body.mu_m3_s2};
+  model.gravity = {GravityModelKind::kPointMass, s.body.mu_m3_s2, {}};
+  if (s.body.gravity == GravityChoice::kPolyhedron) {
+    // Cached by load_polyhedron for the life of the process: the model points into it. The body
+    // frame is RIC (no rotation yet), so the shape file's axes are RIC axes.
+    const auto shape = load_polyhedron(s.body.shape_file, s.body.shape_units);
+    model.gravity.kind = GravityModelKind::kPolyhedron;
+    model.gravity.polyhedron = polyhedron_view(*shape, s.body.density_kg_m3);
+  }
 
   const OpticalCoefficients optical{s.spacecraft.c_abs, s.spacecraft.c_spec, s.spacecraft.c_diff};
   model.srp.enabled = s.spacecraft.srp == SrpChoice::kCannonball;

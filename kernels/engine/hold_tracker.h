@@ -2,6 +2,7 @@
 // Hover-hold bookkeeping along one trajectory, as a propagation observer: first exit from the hold
 // sphere, minimum altitude above the body and maximum excursion from the hold centre. Evaluated at
 // accepted steps, so the exit time is resolved to one step (bound it with propagation.max_step).
+#include "kernels/physics/gravity.h"
 #include "kernels/physics/hd.h"
 #include "kernels/physics/state.h"
 
@@ -12,9 +13,13 @@ struct HoldRegion {
   double radius_m;
 };
 
+// The altitude is above the body's surface (surface_altitude_m): the sphere for a point mass, the
+// shape model for a polyhedron; the gravity kind is the propagation's template parameter.
+template <GravityModelKind Gravity = GravityModelKind::kPointMass>
 struct HoldTracker {
   HoldRegion hold;
   double body_radius_m;
+  GravityModel gravity;
   double first_exit_s = -1.0;  // < 0: never left
   double min_altitude_m = 1e300;
   double max_excursion_m = 0.0;
@@ -22,7 +27,7 @@ struct HoldTracker {
   template <int N>
   EGLIDER_HD void operator()(double t_s, const StateVector<N>& state) {
     const Vec3 r = position_m(state);
-    const double altitude = norm(r) - body_radius_m;
+    const double altitude = surface_altitude_m<Gravity>(gravity, body_radius_m, r);
     const double excursion = norm(r - hold.center_m);
     min_altitude_m = altitude < min_altitude_m ? altitude : min_altitude_m;
     max_excursion_m = excursion > max_excursion_m ? excursion : max_excursion_m;

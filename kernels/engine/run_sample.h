@@ -80,13 +80,15 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
 // outcome. The GPU backend draws in a kernel of its own and runs this from the draws in global
 // memory, so the propagation kernel keeps no per-target array (and no stack frame). The
 // integrator is a template parameter here so that each GPU kernel holds one integrator's
-// registers, not the larger of the two.
-template <IntegratorKind Integrator, class Field>
+// registers, not the larger of the two; the gravity kind too, so that the point-mass kernels hold
+// no polyhedron code.
+template <IntegratorKind Integrator, GravityModelKind Gravity = GravityModelKind::kPointMass,
+          class Field>
 EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Field& field,
                                              const SampleDraws& draws) {
   const SampleSetup setup = make_sample_setup(s, draws);
-  const TranslationalRhs<Field> rhs{setup.model, scaled(field, setup.field_scale)};
-  HoldTracker hold{s.hold, s.propagation.events.body_radius_m};
+  const TranslationalRhs<Field, Gravity> rhs{setup.model, scaled(field, setup.field_scale)};
+  HoldTracker<Gravity> hold{s.hold, s.propagation.events.body_radius_m, setup.model.gravity};
   if constexpr (Integrator == IntegratorKind::kRk4) {
     const auto run = propagate_rk4(rhs, s.propagation, setup.initial, hold);
     return classify_sample(run, hold, s.propagation.duration_s);
@@ -100,17 +102,17 @@ EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Fiel
 // sample up, step() runs one trial, result() classifies it once done(). simulate_sample_with
 // runs the same steps in one call; the GPU's refilling kernel interleaves them with the next
 // sample's.
-template <class Field>
+template <class Field, GravityModelKind Gravity = GravityModelKind::kPointMass>
 struct Dopri5Sample {
-  using Rhs = TranslationalRhs<Field>;
+  using Rhs = TranslationalRhs<Field, Gravity>;
   Rhs rhs;
-  HoldTracker hold;
+  HoldTracker<Gravity> hold;
   Dopri5Propagation<Rhs, kTranslationalStateSize> run;
 
   EGLIDER_HD void begin(const EngineSettings& s, const Field& field, const SampleDraws& draws) {
     const SampleSetup setup = make_sample_setup(s, draws);
     rhs = Rhs{setup.model, scaled(field, setup.field_scale)};
-    hold = HoldTracker{s.hold, s.propagation.events.body_radius_m};
+    hold = HoldTracker<Gravity>{s.hold, s.propagation.events.body_radius_m, setup.model.gravity};
     run.start(rhs, s.propagation, setup.initial, hold);
   }
   EGLIDER_HD bool done() const { return run.done(); }
@@ -120,12 +122,20 @@ struct Dopri5Sample {
   }
 };
 
+template <GravityModelKind Gravity, class Field>
+EGLIDER_HD SampleResult simulate_sample_of(const EngineSettings& s, const Field& field,
+                                           const SampleDraws& draws) {
+  return s.propagation.integrator == IntegratorKind::kRk4
+             ? simulate_sample_with<IntegratorKind::kRk4, Gravity>(s, field, draws)
+             : simulate_sample_with<IntegratorKind::kDopri5, Gravity>(s, field, draws);
+}
+
 template <class Field>
 EGLIDER_HD SampleResult simulate_sample(const EngineSettings& s, const Field& field,
                                         const SampleDraws& draws) {
-  return s.propagation.integrator == IntegratorKind::kRk4
-             ? simulate_sample_with<IntegratorKind::kRk4>(s, field, draws)
-             : simulate_sample_with<IntegratorKind::kDopri5>(s, field, draws);
+  return s.nominal_model.gravity.kind == GravityModelKind::kPolyhedron
+             ? simulate_sample_of<GravityModelKind::kPolyhedron>(s, field, draws)
+             : simulate_sample_of<GravityModelKind::kPointMass>(s, field, draws);
 }
 
 template <class Field>

@@ -29,9 +29,9 @@ struct SampleResult {
   Vec3 final_velocity_m_s;
 };
 
-template <int N>
-EGLIDER_HD SampleResult classify_sample(const PropagationResult<N>& run, const HoldTracker& hold,
-                                        double duration_s) {
+template <int N, GravityModelKind Gravity>
+EGLIDER_HD SampleResult classify_sample(const PropagationResult<N>& run,
+                                        const HoldTracker<Gravity>& hold, double duration_s) {
   SampleResult out;
   switch (run.outcome) {
     case Outcome::kCompleted:

@@ -31,6 +31,13 @@ DeviceBuffer<T> device_copy_of(const std::vector<T>& host) {
   return buffer;
 }
 
+template <class T>
+DeviceBuffer<T> device_copy_of(const T* host, size_t count) {
+  DeviceBuffer<T> buffer = device_alloc<T>(count);
+  EGLIDER_CUDA_CHECK(cudaMemcpy(buffer.get(), host, count * sizeof(T), cudaMemcpyHostToDevice));
+  return buffer;
+}
+
 // Zero-filled, so struct padding never reaches the host uninitialised.
 template <class T>
 DeviceBuffer<T> device_zeros(size_t count) {

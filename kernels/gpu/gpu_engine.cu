@@ -25,28 +25,29 @@ __global__ void __launch_bounds__(kThreadsPerBlock)
 
 // MinBlocksPerSm caps the registers at 65536 / (128 MinBlocksPerSm) per thread: 1 (or 2) leaves
 // the compiler free (up to 255); 3 and 4 (170, 128) trade spills for occupancy.
-template <IntegratorKind Integrator, int MinBlocksPerSm, class Field>
+// Gravity: the point mass or the polyhedron, fixed for the run like the integrator.
+template <IntegratorKind Integrator, int MinBlocksPerSm, GravityModelKind Gravity, class Field>
 __global__ void __launch_bounds__(kThreadsPerBlock, MinBlocksPerSm)
     sample_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
                   long long count, SampleResult* results) {
   const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
   if (i >= count)
     return;
-  results[i] = simulate_sample_with<Integrator>(settings, field, draws[i]);
+  results[i] = simulate_sample_with<Integrator, Gravity>(settings, field, draws[i]);
 }
 
 // dopri5 with refilling lanes: a fixed grid of resident threads takes samples from a counter and
 // runs one trial per iteration, so a lane whose sample ended (an impact, an escape) starts the
 // next sample at the next trial instead of idling until its warp's longest sample ends. Which
 // thread runs a sample never changes its result.
-template <class Field>
+template <GravityModelKind Gravity, class Field>
 __global__ void __launch_bounds__(kThreadsPerBlock)
     refill_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
                   long long count, SampleResult* results, unsigned long long* next_sample) {
   long long i = static_cast<long long>(atomicAdd(next_sample, 1ull));
   if (i >= count)
     return;
-  Dopri5Sample<Field> sample;
+  Dopri5Sample<Field, Gravity> sample;
   sample.begin(settings, field, draws[i]);
   for (;;) {
     if (sample.done()) {
@@ -61,7 +62,7 @@ __global__ void __launch_bounds__(kThreadsPerBlock)
   }
 }
 
-template <class Field>
+template <GravityModelKind Gravity, class Field>
 void launch_refill(unsigned long long* next_sample, cudaStream_t stream,
                    const EngineSettings& settings, const Field& field, const SampleDraws* draws,
                    long long count, SampleResult* results) {
@@ -69,54 +70,57 @@ void launch_refill(unsigned long long* next_sample, cudaStream_t stream,
   EGLIDER_CUDA_CHECK(cudaGetDevice(&device));
   EGLIDER_CUDA_CHECK(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device));
   EGLIDER_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(
-      &blocks_per_sm, refill_kernel<Field>, kThreadsPerBlock, 0));
+      &blocks_per_sm, refill_kernel<Gravity, Field>, kThreadsPerBlock, 0));
   const long long resident = static_cast<long long>(sms) * blocks_per_sm;
   const long long needed = (count + kThreadsPerBlock - 1) / kThreadsPerBlock;
   const unsigned grid = static_cast<unsigned>(std::max(1LL, std::min(resident, needed)));
   EGLIDER_CUDA_CHECK(cudaMemsetAsync(next_sample, 0, sizeof(unsigned long long), stream));
-  refill_kernel<<<grid, kThreadsPerBlock, 0, stream>>>(settings, field, draws, count, results,
-                                                       next_sample);
+  refill_kernel<Gravity>
+      <<<grid, kThreadsPerBlock, 0, stream>>>(settings, field, draws, count, results, next_sample);
 }
 
-template <IntegratorKind Integrator, class Field>
+template <IntegratorKind Integrator, GravityModelKind Gravity, class Field>
 void launch_with_budget(int min_blocks_per_sm, unsigned grid, cudaStream_t stream,
                         const EngineSettings& settings, const Field& field,
                         const SampleDraws* draws, long long count, SampleResult* results) {
   constexpr int block = kThreadsPerBlock;
   // Register budgets other than the compiler's own are built for the gridded field only, the
-  // default campaign's path: it is what GpuEngineTuning sweeps (bench/).
-  if constexpr (std::is_same_v<Field, CellCachedTextureField>) {
+  // default campaign's path (point-mass gravity): it is what GpuEngineTuning sweeps (bench/).
+  if constexpr (std::is_same_v<Field, CellCachedTextureField> &&
+                Gravity == GravityModelKind::kPointMass) {
     switch (min_blocks_per_sm) {
       case 3:
-        sample_kernel<Integrator, 3>
+        sample_kernel<Integrator, 3, Gravity>
             <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
         return;
       case 4:
-        sample_kernel<Integrator, 4>
+        sample_kernel<Integrator, 4, Gravity>
             <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
         return;
       default:
         break;
     }
   }
-  sample_kernel<Integrator, 1><<<grid, block, 0, stream>>>(settings, field, draws, count, results);
+  sample_kernel<Integrator, 1, Gravity>
+      <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
 }
 
-// The campaign's integrator is fixed for the run: one kernel per integrator and field type.
-template <class Field>
+// The campaign's integrator and gravity are fixed for the run: one kernel per integrator, gravity
+// kind and field type.
+template <GravityModelKind Gravity, class Field>
 void launch_sample_kernel(const GpuEngineTuning& tuning, unsigned long long* next_sample,
                           unsigned grid, cudaStream_t stream, const EngineSettings& settings,
                           const Field& field, const SampleDraws* draws, long long count,
                           SampleResult* results) {
   const int min_blocks_per_sm = tuning.min_blocks_per_sm;
   if (tuning.refill_lanes && settings.propagation.integrator == IntegratorKind::kDopri5) {
-    launch_refill(next_sample, stream, settings, field, draws, count, results);
+    launch_refill<Gravity>(next_sample, stream, settings, field, draws, count, results);
   } else if (settings.propagation.integrator == IntegratorKind::kRk4) {
-    launch_with_budget<IntegratorKind::kRk4>(min_blocks_per_sm, grid, stream, settings, field,
-                                             draws, count, results);
+    launch_with_budget<IntegratorKind::kRk4, Gravity>(min_blocks_per_sm, grid, stream, settings,
+                                                      field, draws, count, results);
   } else {
-    launch_with_budget<IntegratorKind::kDopri5>(min_blocks_per_sm, grid, stream, settings, field,
-                                                draws, count, results);
+    launch_with_budget<IntegratorKind::kDopri5, Gravity>(min_blocks_per_sm, grid, stream, settings,
+                                                         field, draws, count, results);
   }
 }
 
@@ -194,6 +198,10 @@ struct GpuEngine::Impl {
   GpuEngineTuning tuning;
   std::variant<NoField, UniformField, GridField> field;
   std::unique_ptr<DeviceTexture> texture;
+  // The polyhedron's arrays in device memory; settings' PolyhedronModel points here.
+  DeviceBuffer<Vec3> shape_vertices;
+  DeviceBuffer<PolyhedronFacet> shape_facets;
+  DeviceBuffer<PolyhedronEdge> shape_edges;
   DeviceBuffer<DispersionPlan> plan;
   BatchSlot slots[2];
   long long launched = 0, finished = 0;  // batches so far; slot of batch b: b % 2
@@ -208,6 +216,15 @@ GpuEngine::GpuEngine(const EngineSettings& settings,
   impl_->field = field;
   if (const GridField* grid = std::get_if<GridField>(&field)) {
     impl_->texture = std::make_unique<DeviceTexture>(*grid, mode);
+  }
+  PolyhedronModel& shape = impl_->settings.nominal_model.gravity.polyhedron;
+  if (settings.nominal_model.gravity.kind == GravityModelKind::kPolyhedron) {
+    impl_->shape_vertices = device_copy_of(shape.vertices_m, shape.vertex_count);
+    impl_->shape_facets = device_copy_of(shape.facets, shape.facet_count);
+    impl_->shape_edges = device_copy_of(shape.edges, shape.edge_count);
+    shape.vertices_m = impl_->shape_vertices.get();
+    shape.facets = impl_->shape_facets.get();
+    shape.edges = impl_->shape_edges.get();
   }
   impl_->plan = device_alloc<DispersionPlan>(1);
   EGLIDER_CUDA_CHECK(
@@ -245,17 +262,20 @@ void GpuEngine::launch(long long first, long long count) {
   draw_kernel<<<grid, block, 0, stream>>>(s.plan.get(), first, count, slot.draws.get());
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   unsigned long long* next = slot.next_sample.get();
-  if (s.texture) {
-    launch_sample_kernel(s.tuning, next, grid, stream, s.settings,
-                         CellCachedTextureField{s.texture->sampler(), {}}, slot.draws.get(), count,
-                         slot.results.get());
-  } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
-    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, *uniform, slot.draws.get(),
-                         count, slot.results.get());
-  } else {
-    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, NoField{}, slot.draws.get(),
-                         count, slot.results.get());
-  }
+  with_gravity_kind(s.settings.nominal_model.gravity.kind, [&](auto gravity) {
+    constexpr GravityModelKind kGravity = decltype(gravity)::value;
+    if (s.texture) {
+      launch_sample_kernel<kGravity>(s.tuning, next, grid, stream, s.settings,
+                                     CellCachedTextureField{s.texture->sampler(), {}},
+                                     slot.draws.get(), count, slot.results.get());
+    } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
+      launch_sample_kernel<kGravity>(s.tuning, next, grid, stream, s.settings, *uniform,
+                                     slot.draws.get(), count, slot.results.get());
+    } else {
+      launch_sample_kernel<kGravity>(s.tuning, next, grid, stream, s.settings, NoField{},
+                                     slot.draws.get(), count, slot.results.get());
+    }
+  });
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   count_outcomes_kernel<<<grid, block, 0, stream>>>(slot.results.get(), count, slot.counts.get());
   EGLIDER_CUDA_CHECK(cudaGetLastError());

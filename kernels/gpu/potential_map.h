@@ -41,7 +41,7 @@ struct MapPixel {
 template <class Field>
 EGLIDER_HD MapPixel potential_map_pixel(const DynamicsModel& model, const Field& field,
                                         double body_radius_m, Vec3 r) {
-  if (norm(r) < body_radius_m)
+  if (surface_altitude_m(model.gravity, body_radius_m, r) < 0.0)
     return {std::numeric_limits<double>::quiet_NaN(), kMapPixelInsideBody};
   const unsigned char flag = field.sample(r).inside_domain ? kMapPixelOk : kMapPixelOutsideField;
   return {effective_potential_m2_s2(model, field, r), flag};

@@ -1,7 +1,7 @@
 #pragma once
-// Terminal events: impact (|r| <= body radius), escape (|r| >= escape distance), leaving the
-// field's domain (when its outside policy is "error") and a non-finite state. A crossing is
-// detected at step ends and located on the step's dense output.
+// Terminal events: impact (altitude above the body's surface <= 0), escape (|r| >= escape
+// distance), leaving the field's domain (when its outside policy is "error") and a non-finite
+// state. A crossing is detected at step ends and located on the step's dense output.
 #include <cmath>
 
 #include "kernels/physics/hd.h"
@@ -24,10 +24,8 @@ struct EventSettings {
   bool field_boundary_terminal;  // outside = "error": leaving the field's domain ends the run
 };
 
-// Signed distances that turn non-positive at an event.
-EGLIDER_HD double impact_function_m(const EventSettings& ev, Vec3 r) {
-  return norm(r) - ev.body_radius_m;
-}
+// Signed distances that turn non-positive at an event. The impact function is the right-hand
+// side's surface_altitude_m: |r| - body_radius for a sphere, the distance to a shape model.
 EGLIDER_HD double escape_function_m(const EventSettings& ev, Vec3 r) {
   return ev.escape_distance_m - norm(r);
 }

@@ -18,17 +18,26 @@ struct DynamicsModel {
 };
 
 // Acceleration per unit mass of the active forces (gravity, SRP, electrostatic), without the
-// frame terms: the f/M of eqs. 7 and 9.
-template <class Field>
-EGLIDER_HD Vec3 force_acceleration_m_s2(const DynamicsModel& model, const Field& field, double t_s,
+// frame terms: the f/M of eqs. 7 and 9. The gravity kind is a template parameter for the
+// propagators; the untemplated overload (the analyses) branches on model.gravity.kind.
+template <GravityModelKind Gravity, class Field>
+EGLIDER_HD Vec3 force_acceleration_with(const DynamicsModel& model, const Field& field, double t_s,
                                         Vec3 r) {
-  const Vec3 gravity = gravity_acceleration(model.gravity, r);
+  const Vec3 gravity = gravity_acceleration_of<Gravity>(model.gravity, r);
   const Vec3 srp = srp_acceleration(model.srp, r, sun_distance_m(model.frame, t_s));
   const Vec3 electric = model.charge_to_mass_C_kg * field.sample(r).e_field_V_m;
   return gravity + srp + electric;
 }
 
 template <class Field>
+EGLIDER_HD Vec3 force_acceleration_m_s2(const DynamicsModel& model, const Field& field, double t_s,
+                                        Vec3 r) {
+  return model.gravity.kind == GravityModelKind::kPolyhedron
+             ? force_acceleration_with<GravityModelKind::kPolyhedron>(model, field, t_s, r)
+             : force_acceleration_with<GravityModelKind::kPointMass>(model, field, t_s, r);
+}
+
+template <class Field, GravityModelKind Gravity = GravityModelKind::kPointMass>
 struct TranslationalRhs {
   DynamicsModel model;
   Field field;
@@ -36,13 +45,17 @@ struct TranslationalRhs {
   EGLIDER_HD TranslationalState operator()(double t_s, const TranslationalState& s) const {
     const Vec3 r = position_m(s);
     const Vec3 v = velocity_m_s(s);
-    const Vec3 a =
-        force_acceleration_m_s2(model, field, t_s, r) + frame_acceleration(model.frame, t_s, r, v);
+    const Vec3 a = force_acceleration_with<Gravity>(model, field, t_s, r) +
+                   frame_acceleration(model.frame, t_s, r, v);
     return make_translational_state(v, a);
   }
 
   // Signed distance to the edge of the field's domain (positive inside), for the left_field event.
   EGLIDER_HD double field_domain_distance_m(Vec3 r) const { return field.domain_distance_m(r); }
+  // Height above the body's surface (positive outside), for the impact event.
+  EGLIDER_HD double surface_altitude_m(double body_radius_m, Vec3 r) const {
+    return eglider::surface_altitude_m<Gravity>(model.gravity, body_radius_m, r);
+  }
 };
 
 }  // namespace eglider

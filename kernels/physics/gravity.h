@@ -1,16 +1,20 @@
 #pragma once
-// Main-body gravity (study eqs. 13-14). GravityModel is plain data so that spherical harmonics or
-// a polyhedron can be added as further kinds without touching integrators or kernels.
+// Main-body gravity: the point mass (study eqs. 13-14) and the constant-density polyhedron
+// (polyhedron.h). GravityModel is plain data; each kind has its own part of it.
+#include <type_traits>
+
 #include "kernels/physics/hd.h"
+#include "kernels/physics/polyhedron.h"
 #include "kernels/physics/vec3.h"
 
 namespace eglider {
 
-enum class GravityModelKind : int { kPointMass = 0 };
+enum class GravityModelKind : int { kPointMass = 0, kPolyhedron = 1 };
 
 struct GravityModel {
   GravityModelKind kind;
-  double mu_m3_s2;
+  double mu_m3_s2;             // every kind: G M (the polyhedron's is G rho V)
+  PolyhedronModel polyhedron;  // kPolyhedron only
 };
 
 EGLIDER_HD Vec3 point_mass_acceleration(double mu_m3_s2, Vec3 r) {
@@ -36,14 +40,54 @@ EGLIDER_HD double point_mass_potential(double mu_m3_s2, Vec3 r) {
   return -mu_m3_s2 / norm(r);
 }
 
+// The propagators take the kind as a template parameter, so that the point-mass kernels stay as
+// they were (no branch on the kind in the right-hand side). The analyses, outside the hot loop,
+// call the untemplated versions below, which branch on gravity.kind.
+template <GravityModelKind Kind>
+EGLIDER_HD Vec3 gravity_acceleration_of(const GravityModel& gravity, Vec3 r) {
+  if constexpr (Kind == GravityModelKind::kPolyhedron)
+    return polyhedron_acceleration(gravity.polyhedron, r);
+  else
+    return point_mass_acceleration(gravity.mu_m3_s2, r);
+}
+
 EGLIDER_HD Vec3 gravity_acceleration(const GravityModel& gravity, Vec3 r) {
-  return point_mass_acceleration(gravity.mu_m3_s2, r);
+  return gravity.kind == GravityModelKind::kPolyhedron
+             ? gravity_acceleration_of<GravityModelKind::kPolyhedron>(gravity, r)
+             : gravity_acceleration_of<GravityModelKind::kPointMass>(gravity, r);
 }
 EGLIDER_HD Mat3 gravity_gradient(const GravityModel& gravity, Vec3 r) {
-  return point_mass_gradient(gravity.mu_m3_s2, r);
+  return gravity.kind == GravityModelKind::kPolyhedron ? polyhedron_gradient(gravity.polyhedron, r)
+                                                       : point_mass_gradient(gravity.mu_m3_s2, r);
 }
 EGLIDER_HD double gravity_potential(const GravityModel& gravity, Vec3 r) {
-  return point_mass_potential(gravity.mu_m3_s2, r);
+  return gravity.kind == GravityModelKind::kPolyhedron
+             ? polyhedron_potential_m2_s2(gravity.polyhedron, r)
+             : point_mass_potential(gravity.mu_m3_s2, r);
+}
+
+// Height above the body's surface (m; negative inside): the sphere of body.radius for the point
+// mass, the shape model for the polyhedron. Impact is altitude <= 0.
+template <GravityModelKind Kind>
+EGLIDER_HD double surface_altitude_m(const GravityModel& gravity, double body_radius_m, Vec3 r) {
+  if constexpr (Kind == GravityModelKind::kPolyhedron)
+    return polyhedron_signed_distance_m(gravity.polyhedron, r);
+  else
+    return norm(r) - body_radius_m;
+}
+EGLIDER_HD double surface_altitude_m(const GravityModel& gravity, double body_radius_m, Vec3 r) {
+  return gravity.kind == GravityModelKind::kPolyhedron
+             ? surface_altitude_m<GravityModelKind::kPolyhedron>(gravity, body_radius_m, r)
+             : surface_altitude_m<GravityModelKind::kPointMass>(gravity, body_radius_m, r);
+}
+
+// Calls f(std::integral_constant<GravityModelKind, K>{}) for the model's kind K: the one place
+// where host code turns the runtime kind into the propagators' template parameter.
+template <class F>
+decltype(auto) with_gravity_kind(GravityModelKind kind, F&& f) {
+  if (kind == GravityModelKind::kPolyhedron)
+    return f(std::integral_constant<GravityModelKind, GravityModelKind::kPolyhedron>{});
+  return f(std::integral_constant<GravityModelKind, GravityModelKind::kPointMass>{});
 }
 
 }  // namespace eglider

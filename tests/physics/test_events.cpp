@@ -176,6 +176,9 @@ struct NanAfter {
     return rhs(t, s);
   }
   double field_domain_distance_m(Vec3 r) const { return rhs.field_domain_distance_m(r); }
+  double surface_altitude_m(double body_radius_m, Vec3 r) const {
+    return rhs.surface_altitude_m(body_radius_m, r);
+  }
 };
 
 TEST_CASE("Non-finite states end the run with the last finite state", "[events]") {

@@ -1,0 +1,133 @@
+#include "host/cli/body_command.h"
+
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "host/base/choice_table.h"
+#include "host/base/errors.h"
+#include "host/cli/cli.h"
+#include "host/cli/option_values.h"
+#include "host/model/campaign_choices.h"
+#include "host/model/shape_generate.h"
+#include "host/model/shape_reader.h"
+#include "kernels/physics/constants.h"
+
+namespace eglider {
+namespace {
+
+enum class GeneratedShape { kEllipsoid, kContactBinary };
+inline constexpr ChoiceTable<GeneratedShape, 2> kGeneratedShapes{
+    {{"ellipsoid", GeneratedShape::kEllipsoid},
+     {"contact-binary", GeneratedShape::kContactBinary}}};
+
+Vec3 vec3_of(const std::vector<double>& v) {
+  return {v[0], v[1], v[2]};
+}
+
+int generate(const BodyOptions& o) {
+  for (const auto* axes : {&o.semi_axes, &o.lobe1, &o.lobe2})
+    for (double a : *axes)
+      if (!(a > 0.0))
+        throw InputError(fmt::format("semi-axes must be > 0 m (got {})", a));
+  ShapeMesh mesh;
+  std::string comment;
+  if (find_choice(kGeneratedShapes, o.shape) == GeneratedShape::kEllipsoid) {
+    mesh = ellipsoid_mesh(vec3_of(o.semi_axes), o.rings, o.segments);
+    comment = fmt::format("eglider body generate: triaxial ellipsoid, semi-axes {} x {} x {} m",
+                          o.semi_axes[0], o.semi_axes[1], o.semi_axes[2]);
+  } else {
+    mesh = contact_binary_mesh({vec3_of(o.lobe1), vec3_of(o.lobe2), o.separation_m}, o.rings,
+                               o.segments);
+    comment = fmt::format(
+        "eglider body generate: contact binary, lobes {} x {} x {} m and {} x {} x {} m, centres "
+        "{} m apart, centroid at the origin",
+        o.lobe1[0], o.lobe1[1], o.lobe1[2], o.lobe2[0], o.lobe2[1], o.lobe2[2], o.separation_m);
+  }
+  mesh.source = o.output;
+  // Written only once it passes the checks every campaign applies.
+  const PolyhedronData data = build_polyhedron(mesh);
+  write_obj(mesh, o.output, comment);
+  std::cout << fmt::format("wrote {}: {} vertices, {} facets, volume {:.6g} m^3\n", o.output,
+                           data.vertices_m.size(), data.facets.size(), data.volume_m3);
+  return kExitSuccess;
+}
+
+int info(const BodyOptions& o) {
+  const ShapeUnits units = *find_choice(kShapeUnitsChoices, o.units);
+  const PolyhedronData data = build_polyhedron(read_shape_file(o.input, units));
+  const double mass_kg = o.density_kg_m3 * data.volume_m3;
+  const Vec3 c = data.centroid_m;
+  if (o.json) {
+    nlohmann::ordered_json json;
+    json["file"] = o.input;
+    json["vertices"] = data.vertices_m.size();
+    json["facets"] = data.facets.size();
+    json["edges"] = data.edges.size();
+    json["volume_m3"] = data.volume_m3;
+    json["centroid_m"] = {c.x, c.y, c.z};
+    json["bounding_radius_m"] = data.bounding_radius_m;
+    if (o.density_kg_m3 > 0.0)
+      json["mu_m3_s2"] = constants::kGravitationalConstant_m3_kg_s2 * mass_kg;
+    std::cout << json.dump(2) << '\n';
+    return kExitSuccess;
+  }
+  std::cout << fmt::format("shape            {}\n", o.input)
+            << fmt::format("mesh             {} vertices, {} facets, {} edges: closed, outward\n",
+                           data.vertices_m.size(), data.facets.size(), data.edges.size())
+            << fmt::format("volume           {:.9g} m^3\n", data.volume_m3)
+            << fmt::format("centroid         [{:.6g}, {:.6g}, {:.6g}] m\n", c.x, c.y, c.z)
+            << fmt::format("bounding radius  {:.6g} m (from the origin)\n", data.bounding_radius_m);
+  if (o.density_kg_m3 > 0.0)
+    std::cout << fmt::format("mu               {:.9g} m^3/s^2 at {} kg/m^3\n",
+                             constants::kGravitationalConstant_m3_kg_s2 * mass_kg, o.density_kg_m3);
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void add_body_command(CLI::App& app, BodyOptions& o) {
+  CLI::App* body = app.add_subcommand("body", "Generate and inspect shape models");
+  body->require_subcommand(1);
+
+  CLI::App* gen = body->add_subcommand("generate", "Write a generated shape model (OBJ, metres)");
+  gen->add_option("--shape", o.shape, "ellipsoid (default) or contact-binary")
+      ->check(CLI::IsMember(choice_list_strings(kGeneratedShapes)));
+  gen->add_option("--semi-axes", o.semi_axes, "Ellipsoid semi-axes A,B,C, m (default 20,12,10)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(finite_number_check());
+  gen->add_option("--lobe1", o.lobe1, "Contact binary: first lobe's semi-axes, m (12,10,9)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(finite_number_check());
+  gen->add_option("--lobe2", o.lobe2, "Contact binary: second lobe's semi-axes, m (9,8,7)")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(finite_number_check());
+  gen->add_option("--separation", o.separation_m,
+                  "Contact binary: distance between the lobe centres along x, m (16)")
+      ->check(finite_number_check());
+  gen->add_option("--rings", o.rings, "Latitude bands (32)")->check(CLI::Range(2, 4096));
+  gen->add_option("--segments", o.segments, "Longitudes (32)")->check(CLI::Range(3, 4096));
+  gen->add_option("--out", o.output, "Output .obj file")->required();
+
+  CLI::App* info_cmd = body->add_subcommand("info", "Check a shape file; its volume and centroid");
+  info_cmd->add_option("file", o.input, "Shape file (.obj or .tab)")->required();
+  info_cmd->add_option("--units", o.units, "Unit of the file's coordinates: km or m")
+      ->required()
+      ->check(CLI::IsMember(choice_list_strings(kShapeUnitsChoices)));
+  info_cmd->add_option("--density", o.density_kg_m3, "Density, kg/m^3: also print mu")
+      ->check(finite_number_check());
+  info_cmd->add_flag("--json", o.json, "Print one JSON object");
+}
+
+int run_body_command(const CLI::App& app, const BodyOptions& o) {
+  const CLI::App* body = app.get_subcommand("body");
+  if (body->got_subcommand("generate"))
+    return generate(o);
+  return info(o);
+}
+
+}  // namespace eglider

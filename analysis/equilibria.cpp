@@ -67,7 +67,8 @@ class Search {
   bool admissible(Vec3 r) const {
     const auto& b = settings_.region_m;
     return r.x >= b[0] && r.x <= b[1] && r.y >= b[2] && r.y <= b[3] && r.z >= b[4] && r.z <= b[5] &&
-           norm(r) > model_.body_radius_m && field_.sample(r).inside_domain;
+           surface_altitude_m(dynamics_.gravity, model_.body_radius_m, r) > 0.0 &&
+           field_.sample(r).inside_domain;
   }
 
   Vec3 gradient(Vec3 r) const { return potential_gradient_m_s2(dynamics_, field_, r); }
@@ -254,7 +255,7 @@ std::vector<Equilibrium> search_field(const AnalysisModel& model, const Field& f
     const PotentialPoint p = evaluate_potential(model, charge_to_mass_C_kg, r);
     Equilibrium e{};
     e.position_m = r;
-    e.altitude_m = norm(r) - model.body_radius_m;
+    e.altitude_m = surface_altitude_m(model.dynamics.gravity, model.body_radius_m, r);
     e.charge_to_mass_C_kg = charge_to_mass_C_kg;
     e.potential_m2_s2 = p.potential_m2_s2;
     e.gradient_m_s2 = p.gradient_m_s2;

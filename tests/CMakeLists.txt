@@ -30,7 +30,7 @@ eglider_add_catch_test(physics_tests SOURCES ${EGLIDER_PHYSICS_TEST_SOURCES}
 
 file(GLOB EGLIDER_SHAPE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shape/*.cpp)
 eglider_add_catch_test(shape_tests SOURCES ${EGLIDER_SHAPE_TEST_SOURCES}
-                       LIBRARIES eglider_engine eglider_test_support)
+                       LIBRARIES eglider_analysis eglider_test_support)
 
 file(GLOB EGLIDER_CAMPAIGN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cpp)
 eglider_add_catch_test(campaign_tests SOURCES ${EGLIDER_CAMPAIGN_TEST_SOURCES}

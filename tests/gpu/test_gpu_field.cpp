@@ -184,7 +184,7 @@ TEST_CASE("GPU propagation through the texture matches the CPU grid path", "[gpu
   model.frame = {FrameModelKind::kClohessyWiltshire,
                  {constants::kAstronomicalUnit_m, 0.0, n,
                   n * n * std::pow(constants::kAstronomicalUnit_m, 3), 0.0}};
-  model.gravity = {GravityModelKind::kPointMass, 0.0017};
+  model.gravity = {GravityModelKind::kPointMass, 0.0017, {}};
   model.srp = {true, 5.4e-8, ShadowModelKind::kNone, 14.0};
   model.charge_to_mass_C_kg = -2e-6;
   const PropagationSettings settings{

@@ -22,7 +22,7 @@ DynamicsModel reference_model() {
   model.frame = {FrameModelKind::kClohessyWiltshire,
                  {constants::kAstronomicalUnit_m, 0.0, n,
                   n * n * std::pow(constants::kAstronomicalUnit_m, 3), 0.0}};
-  model.gravity = {GravityModelKind::kPointMass, 0.0017};
+  model.gravity = {GravityModelKind::kPointMass, 0.0017, {}};
   model.srp = {true, 5.4e-8, ShadowModelKind::kCylindrical, 14.0};
   model.charge_to_mass_C_kg = -1e-5;
   return model;
@@ -85,7 +85,7 @@ TEST_CASE("GPU dopri5 reproduces the Clohessy-Wiltshire closed form", "[gpu]") {
   model.frame = {FrameModelKind::kClohessyWiltshire,
                  {constants::kAstronomicalUnit_m, 0.0, n,
                   n * n * std::pow(constants::kAstronomicalUnit_m, 3), 0.0}};
-  model.gravity = {GravityModelKind::kPointMass, 0.0};
+  model.gravity = {GravityModelKind::kPointMass, 0.0, {}};
   const PropagationSettings settings{
       IntegratorKind::kDopri5, 60.0, 864000.0, 1e-12, 1e-15, 1e-6, 1e6, 100000000LL,
       {0.0, 1e9, 1e-6, false}};

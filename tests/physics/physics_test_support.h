@@ -43,7 +43,7 @@ inline DynamicsModel cw_model(double n, double mu = 0.0) {
   DynamicsModel model{};
   const double a = constants::kAstronomicalUnit_m;
   model.frame = {FrameModelKind::kClohessyWiltshire, {a, 0.0, n, n * n * a * a * a, 0.0}};
-  model.gravity = {GravityModelKind::kPointMass, mu};
+  model.gravity = {GravityModelKind::kPointMass, mu, {}};
   model.srp = {false, 0.0, ShadowModelKind::kNone, 0.0};
   model.charge_to_mass_C_kg = 0.0;
   return model;
@@ -56,7 +56,7 @@ inline DynamicsModel full_model(double a_m, double e, double mean_anomaly0_rad) 
   const double mu_sun = constants::kSunGravitationalParameter_m3_s2;
   const double n = std::sqrt(mu_sun / (a_m * a_m * a_m));
   model.frame = {FrameModelKind::kFullEccentric, {a_m, e, n, mu_sun, mean_anomaly0_rad}};
-  model.gravity = {GravityModelKind::kPointMass, 0.0};
+  model.gravity = {GravityModelKind::kPointMass, 0.0, {}};
   model.srp = {false, 0.0, ShadowModelKind::kNone, 0.0};
   model.charge_to_mass_C_kg = 0.0;
   return model;

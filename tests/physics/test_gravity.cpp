@@ -33,7 +33,7 @@ Eigen::Vector3d to_eigen(Vec3 v) {
 }
 
 TEST_CASE("Point-mass acceleration is mu/r^2 toward the centre", "[gravity]") {
-  const GravityModel gravity{GravityModelKind::kPointMass, kMu};
+  const GravityModel gravity{GravityModelKind::kPointMass, kMu, {}};
   for (const Vec3& r : kPoints) {
     const Vec3 a = gravity_acceleration(gravity, r);
     const double rn = norm(r);
@@ -48,7 +48,7 @@ TEST_CASE("Point-mass acceleration is mu/r^2 toward the centre", "[gravity]") {
 }
 
 TEST_CASE("Point-mass gradient tensor matches finite differences", "[gravity]") {
-  const GravityModel gravity{GravityModelKind::kPointMass, kMu};
+  const GravityModel gravity{GravityModelKind::kPointMass, kMu, {}};
   double worst = 0.0;
   for (const Vec3& r : kPoints) {
     const Mat3 g = gravity_gradient(gravity, r);
@@ -81,7 +81,7 @@ TEST_CASE("Point-mass gradient tensor matches finite differences", "[gravity]") 
 }
 
 TEST_CASE("Point-mass gradient eigenvalues are mu/r^3 (2, -1, -1)", "[gravity]") {
-  const GravityModel gravity{GravityModelKind::kPointMass, kMu};
+  const GravityModel gravity{GravityModelKind::kPointMass, kMu, {}};
   for (const Vec3& r : kPoints) {
     const double rn = norm(r);
     const double scale = kMu / (rn * rn * rn);

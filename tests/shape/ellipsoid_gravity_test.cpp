@@ -6,6 +6,7 @@
 // with A = a^2 + lambda, B = b^2 + lambda, C = c^2 + lambda, lambda the largest root of
 // x^2/A + y^2/B + z^2/C = 1 outside (0 inside). The mesh's vertices lie on the surface, so the
 // polyhedron is inscribed and its error is the missing volume, which falls as 1 / facets.
+// Measured, worst over the points: 7.5e-2, 1.9e-2, 4.9e-3, 1.2e-3 for 224 to 16128 facets.
 #include <catch2/catch.hpp>
 
 #include <boost/math/special_functions/ellint_rd.hpp>
@@ -68,11 +69,13 @@ TEST_CASE("A polyhedral ellipsoid converges to the closed-form ellipsoid", "[pol
       worst = std::max({worst, du, dg});
     }
     WARN(shape.facets.size() << " facets: worst relative error of U and g " << worst);
-    // Four times the facets: about a quarter of the error (at least a factor 3).
-    CHECK(worst < previous / 3.0);
+    // Four times the facets, a quarter of the error: the ratio stays within 3.5 to 4.5, which
+    // also catches a bias of 1e-4 relative at the finest mesh.
+    if (std::isfinite(previous))
+      CHECK(previous / worst == Approx(4.0).margin(0.5));
     previous = worst;
   }
-  CHECK(previous < 2e-3);
+  CHECK(previous < 1.5e-3);
 }
 
 }  // namespace

@@ -127,7 +127,7 @@ eglider_shape_case(quad_facet quad_facet.obj "quad_facet.obj:7: facet with 4 ver
 eglider_shape_case(index_out_of_range index_out_of_range.obj
                    "index_out_of_range.obj:7: facet vertex index 9 out of range")
 eglider_shape_case(open_surface open_surface.obj
-                   "open_surface.obj:[5-7]: edge [0-9]-[0-9] has no neighbouring facet")
+                   "open_surface.obj:9: edge 3-5 has no neighbouring facet")
 eglider_shape_case(flipped_facet flipped_facet.obj
                    "flipped_facet.obj:7: edge 1-3 is used twice in the same direction")
 eglider_shape_case(inward inward.obj "inward.obj: the facets are oriented inward")
@@ -135,7 +135,7 @@ eglider_shape_case(degenerate_facet degenerate_facet.obj
                    "degenerate_facet.obj:5: degenerate facet: zero area")
 eglider_shape_case(not_a_number not_a_number.obj "not_a_number.obj:5: 'x' is not a finite number")
 eglider_shape_case(truncated_blocks truncated_blocks.tab
-                   "truncated_blocks.tab:[0-9]+: file ends before facet 4")
+                   "truncated_blocks.tab:8: file ends before facet 4")
 eglider_shape_case(huge_counts huge_counts.tab "huge_counts.tab:1: counts NV = 2000000000")
 eglider_shape_case(unknown_element unknown_element.tab "unknown_element.tab:7: unknown element 'l'")
 eglider_cli_case(shape_in_campaign CODE 2 ARGS validate ${EGLIDER_CLI_DATA}/polyhedron_bad_shape.toml

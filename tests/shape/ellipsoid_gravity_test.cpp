@@ -12,6 +12,7 @@
 #include <boost/math/special_functions/ellint_rd.hpp>
 #include <boost/math/special_functions/ellint_rf.hpp>
 #include <cmath>
+#include <vector>
 
 #include "kernels/physics/polyhedron.h"
 #include "tests/shape/shape_test_support.h"
@@ -55,27 +56,33 @@ TEST_CASE("A polyhedral ellipsoid converges to the closed-form ellipsoid", "[pol
   // On the three axes outside the body, one point off the axes, and one inside.
   const Vec3 points[] = {
       {30.0, 0.0, 0.0}, {0.0, 18.0, 0.0}, {0.0, 0.0, -15.0}, {17.0, 9.0, 8.0}, {5.0, 3.0, -2.0}};
-  double previous = INFINITY;
+  // Worst relative error of U and of g over the points, per mesh.
+  std::vector<double> u_errors, g_errors;
   for (int rings : {8, 16, 32, 64}) {
     const PolyhedronData shape = build_polyhedron(ellipsoid_mesh(axes, rings, 2 * rings));
     const PolyhedronModel model = polyhedron_view(shape, density);
-    double worst = 0.0;
+    double worst_u = 0.0, worst_g = 0.0;
     for (const Vec3& r : points) {
       const EllipsoidGravity ref = ellipsoid_gravity(axes, density, r);
-      const double du =
-          std::fabs(-polyhedron_potential_m2_s2(model, r) - ref.potential) / ref.potential;
-      const double dg =
-          norm(polyhedron_acceleration(model, r) - ref.acceleration) / norm(ref.acceleration);
-      worst = std::max({worst, du, dg});
+      worst_u = std::max(worst_u, std::fabs(-polyhedron_potential_m2_s2(model, r) - ref.potential) /
+                                      ref.potential);
+      worst_g = std::max(worst_g, norm(polyhedron_acceleration(model, r) - ref.acceleration) /
+                                      norm(ref.acceleration));
     }
-    WARN(shape.facets.size() << " facets: worst relative error of U and g " << worst);
-    // Four times the facets, a quarter of the error: the ratio stays within 3.5 to 4.5, which
-    // also catches a bias of 1e-4 relative at the finest mesh.
-    if (std::isfinite(previous))
-      CHECK(previous / worst == Approx(4.0).margin(0.5));
-    previous = worst;
+    WARN(shape.facets.size() << " facets: worst relative error U " << worst_u << ", g " << worst_g);
+    u_errors.push_back(worst_u);
+    g_errors.push_back(worst_g);
   }
-  CHECK(previous < 1.5e-3);
+  // Four times the facets, a quarter of the error: the ratio is 4 within 0.5 from the coarsest
+  // mesh and within 0.1 once asymptotic (the last two refinements), which also catches a bias
+  // of 1e-5 relative in either quantity.
+  for (const auto* errors : {&u_errors, &g_errors}) {
+    const auto& e = *errors;
+    CHECK(e[0] / e[1] == Approx(4.0).margin(0.5));
+    CHECK(e[1] / e[2] == Approx(4.0).margin(0.1));
+    CHECK(e[2] / e[3] == Approx(4.0).margin(0.1));
+    CHECK(e[3] < 1.5e-3);
+  }
 }
 
 }  // namespace

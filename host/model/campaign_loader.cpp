@@ -226,17 +226,17 @@ void parse_polyhedron_body(const TomlTableReader& r, BodySection& b) {
 BodySection parse_body(const TomlTableReader& r) {
   BodySection b{};
   b.gravity = read_choice(r, "gravity", kGravityChoices, GravityChoice::kPoint);
+  if (b.gravity == GravityChoice::kPoint) {
+    for (const char* key : {"shape_file", "shape_units", "density_kg_m3"})
+      if (r.has(key))
+        r.fail(key, "only valid with body.gravity = \"polyhedron\"");
+    b.mu_m3_s2 = r.required_number("mu");
+    check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
+  }
   b.radius_m = r.required_number("radius");
   check_positive(r, "radius", b.radius_m, "m");
-  if (b.gravity == GravityChoice::kPolyhedron) {
+  if (b.gravity == GravityChoice::kPolyhedron)
     parse_polyhedron_body(r, b);
-    return b;
-  }
-  for (const char* key : {"shape_file", "shape_units", "density_kg_m3"})
-    if (r.has(key))
-      r.fail(key, "only valid with body.gravity = \"polyhedron\"");
-  b.mu_m3_s2 = r.required_number("mu");
-  check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
   return b;
 }
 

@@ -2,6 +2,8 @@
 // Hover-hold bookkeeping along one trajectory, as a propagation observer: first exit from the hold
 // sphere, minimum altitude above the body and maximum excursion from the hold centre. Evaluated at
 // accepted steps, so the exit time is resolved to one step (bound it with propagation.max_step).
+#include <type_traits>
+
 #include "kernels/physics/gravity.h"
 #include "kernels/physics/hd.h"
 #include "kernels/physics/state.h"
@@ -13,13 +15,25 @@ struct HoldRegion {
   double radius_m;
 };
 
-// The altitude is above the body's surface (surface_altitude_m): the sphere for a point mass, the
-// shape model for a polyhedron; the gravity kind is the propagation's template parameter.
+struct NoShape {};
+
+// The altitude is above the body's surface: the sphere of body_radius_m for a point mass, the
+// shape model for a polyhedron (the gravity kind is the propagation's template parameter). Only
+// the polyhedron's tracker carries the shape, so the point-mass kernels hold nothing more.
 template <GravityModelKind Gravity = GravityModelKind::kPointMass>
 struct HoldTracker {
+  static constexpr bool kShaped = Gravity == GravityModelKind::kPolyhedron;
+  using Shape = std::conditional_t<kShaped, PolyhedronModel, NoShape>;
+  EGLIDER_HD static Shape shape_of(const GravityModel& gravity) {
+    if constexpr (kShaped)
+      return gravity.polyhedron;
+    else
+      return NoShape{};
+  }
+
   HoldRegion hold;
   double body_radius_m;
-  GravityModel gravity;
+  Shape shape;
   double first_exit_s = -1.0;  // < 0: never left
   double min_altitude_m = 1e300;
   double max_excursion_m = 0.0;
@@ -27,7 +41,11 @@ struct HoldTracker {
   template <int N>
   EGLIDER_HD void operator()(double t_s, const StateVector<N>& state) {
     const Vec3 r = position_m(state);
-    const double altitude = surface_altitude_m<Gravity>(gravity, body_radius_m, r);
+    double altitude;
+    if constexpr (kShaped)
+      altitude = polyhedron_signed_distance_m(shape, r);
+    else
+      altitude = norm(r) - body_radius_m;
     const double excursion = norm(r - hold.center_m);
     min_altitude_m = altitude < min_altitude_m ? altitude : min_altitude_m;
     max_excursion_m = excursion > max_excursion_m ? excursion : max_excursion_m;

@@ -88,7 +88,8 @@ EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Fiel
                                              const SampleDraws& draws) {
   const SampleSetup setup = make_sample_setup(s, draws);
   const TranslationalRhs<Field, Gravity> rhs{setup.model, scaled(field, setup.field_scale)};
-  HoldTracker<Gravity> hold{s.hold, s.propagation.events.body_radius_m, setup.model.gravity};
+  HoldTracker<Gravity> hold{s.hold, s.propagation.events.body_radius_m,
+                            HoldTracker<Gravity>::shape_of(setup.model.gravity)};
   if constexpr (Integrator == IntegratorKind::kRk4) {
     const auto run = propagate_rk4(rhs, s.propagation, setup.initial, hold);
     return classify_sample(run, hold, s.propagation.duration_s);
@@ -112,7 +113,8 @@ struct Dopri5Sample {
   EGLIDER_HD void begin(const EngineSettings& s, const Field& field, const SampleDraws& draws) {
     const SampleSetup setup = make_sample_setup(s, draws);
     rhs = Rhs{setup.model, scaled(field, setup.field_scale)};
-    hold = HoldTracker<Gravity>{s.hold, s.propagation.events.body_radius_m, setup.model.gravity};
+    hold = HoldTracker<Gravity>{s.hold, s.propagation.events.body_radius_m,
+                                HoldTracker<Gravity>::shape_of(setup.model.gravity)};
     run.start(rhs, s.propagation, setup.initial, hold);
   }
   EGLIDER_HD bool done() const { return run.done(); }

@@ -8,6 +8,7 @@
 #include "fields/synthetic/body_interior.h"
 #include "fields/synthetic/debye_sphere_model.h"
 #include "fields/synthetic/model_parameters.h"
+#include "fields/synthetic/small_linear_solve.h"
 #include "fields/synthetic/surface_profiles.h"
 
 namespace eglider {
@@ -24,31 +25,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
-
-double determinant(const double (&m)[3][3]) {
-  return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-         m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-         m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-}
-
-// Cramer's rule; returns false when the system is numerically singular.
-bool solve3(const double (&m)[3][3], const double (&b)[3], double (&x)[3]) {
-  const double det = determinant(m);
-  double scale = 0.0;
-  for (const auto& row : m)
-    for (double v : row)
-      scale = std::fmax(scale, std::fabs(v));
-  if (!(std::fabs(det) > 1e-12 * scale * scale * scale))
-    return false;
-  for (int c = 0; c < 3; ++c) {
-    double mc[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        mc[i][j] = j == c ? b[i] : m[i][j];
-    x[c] = determinant(mc) / det;
-  }
-  return true;
-}
 
 std::vector<double> combine(double day_V, const std::vector<double>& day, double night_V,
                             const std::vector<double>& night) {

@@ -1,11 +1,8 @@
 #pragma once
-// The near-surface photoelectron layer of the "pic-like" model: phi = w(mu) F(h), h = |r| - R,
-// F(h) = c1 exp(-h/l) + c2 exp(-2h/l) with l the photoelectron Debye length, and w the
-// photoemission weight: mu = n_hat . s_hat on the sunlit side (photoelectron density scales with
-// the cosine of incidence, physics_refs.md 1a), 0 on the night side, joined by a C2 polynomial
-// over 0 < mu < blend.
-#include "fields/synthetic/screened_sphere.h"
-#include "fields/synthetic/synthetic_model.h"
+// The near-surface photoelectron layer of the pic-like and study-calibrated models: phi = w(mu)
+// F(h), h = |r| - R, F(h) = c1 exp(-h/l) + c2 exp(-2h/l) with l the photoelectron Debye length, and
+// w the photoemission weight (illuminated_term.h).
+#include "fields/synthetic/illuminated_term.h"
 
 namespace eglider {
 
@@ -15,12 +12,6 @@ struct SheathProfile {
   double length_m;
   RadialValue at(double height_m) const;  // F(h) and dF/dh
 };
-
-struct IlluminationWeight {
-  double w;
-  double dw_dmu;
-};
-IlluminationWeight illumination_weight(double mu, double blend_mu);
 
 class SunlitSheath {
  public:

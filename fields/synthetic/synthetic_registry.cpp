@@ -7,6 +7,7 @@
 #include "fields/synthetic/debye_sphere_model.h"
 #include "fields/synthetic/linear_model.h"
 #include "fields/synthetic/pic_like_model.h"
+#include "fields/synthetic/study_calibrated_model.h"
 #include "fields/synthetic/uniform_model.h"
 #include "host/base/did_you_mean.h"
 #include "host/base/errors.h"
@@ -14,7 +15,7 @@
 namespace eglider {
 
 std::vector<std::string> synthetic_model_names() {
-  return {"uniform", "linear", "debye-sphere", "pic-like"};
+  return {"uniform", "linear", "debye-sphere", "pic-like", "study-calibrated"};
 }
 
 std::unique_ptr<SyntheticModel> make_synthetic_model(const std::string& model,
@@ -28,6 +29,8 @@ std::unique_ptr<SyntheticModel> make_synthetic_model(const std::string& model,
     return std::make_unique<DebyeSphereModel>(parameters, body_radius_m);
   if (model == "pic-like")
     return std::make_unique<PicLikeModel>(parameters, body_radius_m);
+  if (model == "study-calibrated")
+    return std::make_unique<StudyCalibratedModel>(parameters, body_radius_m);
   const std::vector<std::string> names = synthetic_model_names();
   const std::vector<std::string_view> valid(names.begin(), names.end());
   throw InputError(fmt::format("unknown synthetic field model '{}'; {}", model,

@@ -17,7 +17,7 @@ std::unique_ptr<SyntheticModel> make_synthetic_model(const std::string& model,
                                                      const nlohmann::json& parameters,
                                                      double body_radius_m);
 
-// "uniform", "linear", "debye-sphere", "pic-like".
+// "uniform", "linear", "debye-sphere", "pic-like", "study-calibrated".
 std::vector<std::string> synthetic_model_names();
 
 }  // namespace eglider

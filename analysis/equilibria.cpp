@@ -67,7 +67,10 @@ class Search {
   bool admissible(Vec3 r) const {
     const auto& b = settings_.region_m;
     return r.x >= b[0] && r.x <= b[1] && r.y >= b[2] && r.y <= b[3] && r.z >= b[4] && r.z <= b[5] &&
-           norm(r) > model_.body_radius_m && field_.sample(r).inside_domain;
+           norm(r) > model_.body_radius_m &&
+           // With Q/M = 0 the field does not enter U, so its domain does not bound the search
+           // (the study's Q = 0 point, 177 m down the dark axis, lies beyond its 112 m grid).
+           (dynamics_.charge_to_mass_C_kg == 0.0 || field_.sample(r).inside_domain);
   }
 
   Vec3 gradient(Vec3 r) const { return potential_gradient_m_s2(dynamics_, field_, r); }

@@ -204,7 +204,8 @@ void add_field_command(CLI::App& app, FieldOptions& o) {
   field->require_subcommand(1);
 
   CLI::App* gen = field->add_subcommand("generate", "Write a SYNTHETIC field model on a grid");
-  gen->add_option("--model", o.model, "uniform, linear, debye-sphere or pic-like")->required();
+  gen->add_option("--model", o.model, "uniform, linear, debye-sphere, pic-like or study-calibrated")
+      ->required();
   gen->add_option("--param", o.parameters, "Model parameter name=value (repeatable)");
   gen->add_option("--grid", o.grid, "study (the paper's quarter grid) or full")
       ->check(CLI::IsMember(choice_list_strings(kSyntheticGridChoices)));

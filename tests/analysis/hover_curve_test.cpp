@@ -74,7 +74,7 @@ void check_identity(const std::vector<HoverRow>& rows, double n, double srp, int
   CHECK(checked >= min_rows);
 }
 
-TEST_CASE("Hover identity (Q/M) E_x = -(3N^2 x + a_g,x + a_p,x) on the pic-like field", "[hover]") {
+TEST_CASE("Hover identity (Q/M) E_x = -(3N^2 x + a_g,x + a_p,x) on the default field", "[hover]") {
   const AnalysisModel model = make_analysis_model(campaign("default.toml"));
   const HoverCurveSettings range = default_hover_settings(model, 241);
   // The study grid spans x = -56 .. 112 m (121 nodes of 1.4 m, body centre at node 40).
@@ -203,24 +203,12 @@ TEST_CASE("Heliocentric sweep: N^2 ~ d^-3 (Kepler), a_p ~ d^-2, field unchanged 
   }
 }
 
-TEST_CASE("The study's headline: sunlit hovering near x = -42 m needs |Q/M| ~ 1e-5 C/kg",
-          "[hover]") {
-  // On the SYNTHETIC pic-like field (the study's PIC data are not public): only the order of
-  // magnitude is the study's (Sec. IV.B); campaigns/default.toml uses -6.5642e-5 C/kg here.
-  const AnalysisModel model = make_analysis_model(campaign("default.toml"));
-  const std::vector<HoverRow> rows = hover_curve(model, {-42.0, -41.0, 2});
-  REQUIRE(rows[0].hover);
-  const double qm = rows[0].hover->charge_to_mass_C_kg;
-  CHECK(qm < 0.0);
-  CHECK(std::fabs(qm) >= 1e-5);
-  CHECK(std::fabs(qm) < 1e-4);
-  CHECK(qm == Approx(-6.5642e-5).epsilon(1e-3));  // the campaign's comment, 5 digits of E_x
-}
-
 TEST_CASE("No Q/M is defined without a field or outside the field's domain", "[hover]") {
-  // reference.toml has no field: E = 0 everywhere. The needed electric acceleration changes sign
-  // at the Q = 0 dark-side equilibrium, the root of 3 N^2 x - mu/x^2 + a_p = 0 at 177.453 m.
-  const AnalysisModel bare = make_analysis_model(campaign("reference.toml"));
+  // reference.toml without its field: E = 0 everywhere. The needed electric acceleration changes
+  // sign at the Q = 0 dark-side equilibrium, the root of 3 N^2 x - mu/x^2 + a_p = 0 at 177.453 m.
+  CampaignSettings no_field = campaign("reference.toml");
+  no_field.field.source = FieldSourceChoice::kNone;
+  const AnalysisModel bare = make_analysis_model(no_field);
   const std::vector<HoverRow> rows = hover_curve(bare, default_hover_settings(bare, 601));
   CHECK(rows.front().x_m == -300.0);
   CHECK(rows.back().x_m == 300.0);
@@ -235,8 +223,8 @@ TEST_CASE("No Q/M is defined without a field or outside the field's domain", "[h
   CHECK(above->x_m == 178.0);
   CHECK(std::prev(above)->needed_electric_acceleration_m_s2 > 0.0);
 
-  const AnalysisModel pic = make_analysis_model(campaign("default.toml"));
-  const std::vector<HoverRow> wide = hover_curve(pic, {-80.0, -40.0, 41});
+  const AnalysisModel gridded = make_analysis_model(campaign("default.toml"));
+  const std::vector<HoverRow> wide = hover_curve(gridded, {-80.0, -40.0, 41});
   CHECK_FALSE(wide.front().inside_field_domain);
   CHECK_FALSE(wide.front().hover);
   CHECK(wide.back().hover);

@@ -118,11 +118,13 @@ TEST_CASE("Pixels inside the body are NaN and flagged, and only those", "[zvc]")
 
 TEST_CASE("Pixels outside the study grid use the zero field and are flagged", "[zvc]") {
   const AnalysisModel model =
-      model_of("cannonball", {{"source", "synthetic"}, {"model", "pic-like"}});
+      model_of("cannonball", {{"source", "synthetic"}, {"model", "study-calibrated"}});
   const auto region = default_analysis_region_m(model);  // x -56 .. 112, y and z -42 .. 42
   CHECK(default_map_extent_m(model, MapPlane::kXY) ==
         std::array<double, 4>{region[0], region[1], region[2], region[3]});
-  const double qm = -6.5642e-5;
+  // The default campaign's hover charge at x = -42 m (campaigns/default.toml, from eglider
+  // hover): an input; the check is the zero field outside the grid.
+  const double qm = -5.05072e-6;
   const ZeroVelocityMap map = compute_zero_velocity_map(
       model, qm, cpu_settings(MapPlane::kXY, 0.0, {-100, 150, -60, 60}, 26, 13));
   int outside = 0;
@@ -146,13 +148,14 @@ TEST_CASE("Pixels outside the study grid use the zero field and are flagged", "[
 
 TEST_CASE("The CPU map is identical for any thread count", "[zvc]") {
   const AnalysisModel model =
-      model_of("cannonball", {{"source", "synthetic"}, {"model", "pic-like"}});
+      model_of("cannonball", {{"source", "synthetic"}, {"model", "study-calibrated"}});
   const auto extent = default_map_extent_m(model, MapPlane::kXZ);
-  const ZeroVelocityMap one = compute_zero_velocity_map(
-      model, -6.5642e-5, cpu_settings(MapPlane::kXZ, 3.3, extent, 97, 61, 1));
+  const double qm = -5.05072e-6;  // the default campaign's hover charge, an input
+  const ZeroVelocityMap one =
+      compute_zero_velocity_map(model, qm, cpu_settings(MapPlane::kXZ, 3.3, extent, 97, 61, 1));
   for (int threads : {2, 7}) {
     const ZeroVelocityMap many = compute_zero_velocity_map(
-        model, -6.5642e-5, cpu_settings(MapPlane::kXZ, 3.3, extent, 97, 61, threads));
+        model, qm, cpu_settings(MapPlane::kXZ, 3.3, extent, 97, 61, threads));
     REQUIRE(many.potential_m2_s2.size() == one.potential_m2_s2.size());
     size_t differing = 0;
     for (size_t k = 0; k < one.potential_m2_s2.size(); ++k) {

@@ -21,13 +21,13 @@ std::string error_of(const std::string& model, const nlohmann::json& parameters)
 }
 
 TEST_CASE("synthetic models are listed and unknown ones get a suggestion", "[synthetic]") {
-  CHECK(synthetic_model_names() ==
-        std::vector<std::string>{"uniform", "linear", "debye-sphere", "pic-like"});
+  CHECK(synthetic_model_names() == std::vector<std::string>{"uniform", "linear", "debye-sphere",
+                                                            "pic-like", "study-calibrated"});
   CHECK(error_of("pic_like", {}) ==
         "unknown synthetic field model 'pic_like'; did you mean 'pic-like'?");
   CHECK(error_of("plasma", {}) ==
         "unknown synthetic field model 'plasma'; valid models: uniform, linear, debye-sphere, "
-        "pic-like");
+        "pic-like, study-calibrated");
 }
 
 TEST_CASE("unknown parameters name the model and the closest valid parameter", "[synthetic]") {

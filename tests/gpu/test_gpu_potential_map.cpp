@@ -75,14 +75,19 @@ void check_gpu_equals_cpu(const AnalysisModel& model, double qm, MapPlane plane,
         static_cast<long>(cpu.flags.size() / 2));
 }
 
-TEST_CASE("GPU zero-velocity map equals the CPU map on the pic-like study grid", "[gpu][zvc]") {
-  const AnalysisModel model = model_with_field({{"source", "synthetic"}, {"model", "pic-like"}});
-  // The study grid's xy extent, and an xz plane off the mirror plane reaching past the grid so
-  // that the outside-domain flags and the zero field there are compared too.
-  check_gpu_equals_cpu(model, -6.5642e-5, MapPlane::kXY, 0.0,
-                       default_map_extent_m(model, MapPlane::kXY), "pic-like xy");
-  check_gpu_equals_cpu(model, -6.5642e-5, MapPlane::kXZ, 5.3, {-80.0, 130.0, -60.0, 60.0},
-                       "pic-like xz");
+TEST_CASE("GPU zero-velocity map equals the CPU map on the study-calibrated study grid",
+          "[gpu][zvc]") {
+  const AnalysisModel model =
+      model_with_field({{"source", "synthetic"}, {"model", "study-calibrated"}});
+  // The default campaign's hover charge at x = -42 m (campaigns/default.toml, from eglider
+  // hover): an input; the check is CPU-GPU agreement. The study grid's xy extent, and an xz
+  // plane off the mirror plane reaching past the grid so that the outside-domain flags and the
+  // zero field there are compared too.
+  const double qm = -5.05072e-6;
+  check_gpu_equals_cpu(model, qm, MapPlane::kXY, 0.0, default_map_extent_m(model, MapPlane::kXY),
+                       "study-calibrated xy");
+  check_gpu_equals_cpu(model, qm, MapPlane::kXZ, 5.3, {-80.0, 130.0, -60.0, 60.0},
+                       "study-calibrated xz");
 }
 
 TEST_CASE("GPU zero-velocity map equals the CPU map on a uniform field", "[gpu][zvc]") {

@@ -1,16 +1,20 @@
 # eglider equilibria: keys of the JSON document, the HDF5 file, and every kind of bad input.
 
 # The reference case at Q = 0: one unstable dark-side point at the root of
-# 3 N^2 x - mu/x^2 + a_p = 0, x = 177.452548 m (tests/analysis/equilibria_test.cpp).
+# 3 N^2 x - mu/x^2 + a_p = 0, x = 177.452548 m (tests/analysis/equilibria_test.cpp). It lies
+# beyond the study grid's 112 m edge, so the region is the 300 m box (with Q/M = 0 the field
+# does not bound the search).
+set(EQ_BOX -300,300,-300,300,-300,300)
 eglider_cli_case(equilibria_reference_json CODE 0
-                 ARGS equilibria campaigns/reference.toml --qm 0 --json
-                 STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": false.*\"convention\": \"U\\(r\\) = .*C = \\|v\\|\\^2 \\+ 2U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
-# The default campaign's synthetic field: the stable sunlit hover point at x = -42 m.
-eglider_cli_case(equilibria_default_stable_sunlit CODE 0
-                 ARGS equilibria campaigns/default.toml --qm -6.5642e-5 --json
-                 STDOUT "\"synthetic\": true.*\"position\": \\[\n +-42\\.000[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],[^}]*\"class\": \"stable\"")
+                 ARGS equilibria campaigns/reference.toml --qm 0 --region ${EQ_BOX} --json
+                 STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": true.*\"convention\": \"U\\(r\\) = .*C = \\|v\\|\\^2 \\+ 2U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
+# The study's Fig. 10: with Q = -10 uC (Q/M = -7.519e-6 C/kg on 1.33 kg) a collinear sunlit
+# equilibrium exists above the photoelectron layer (tens of metres out; docs/validation.md).
+eglider_cli_case(equilibria_default_sunlit_collinear CODE 0
+                 ARGS equilibria campaigns/default.toml --qm -7.519e-6 --json
+                 STDOUT "\"synthetic\": true.*\"position\": \\[\n +-[1-5][0-9]\\.[0-9]+,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": -7\\.519e-06,\n +\"altitude\": [1-4][0-9]\\.[0-9]+,")
 eglider_cli_case(equilibria_table CODE 0
-                 ARGS equilibria campaigns/reference.toml --qm-list 0,1e-6
+                 ARGS equilibria campaigns/reference.toml --qm-list 0,1e-6 --region ${EQ_BOX}
                  STDOUT "Q/M = 0 C/kg: 1 equilibrium.*177\\.45254[0-9] +0\\.000000 +0\\.000000.*unstable +saddle x center x center +no.*Q/M = 1e-06 C/kg")
 eglider_cli_case(equilibria_out CODE 0
                  ARGS equilibria campaigns/reference.toml --qm 0
@@ -42,12 +46,13 @@ eglider_cli_case(equilibria_eccentric CODE 2
 eglider_cli_case(equilibria_unwritable_out CODE 2
                  ARGS equilibria campaigns/reference.toml --qm 0 --out /nonexistent-dir/e.h5
                  STDERR "/nonexistent-dir/e.h5")
-# A region wider than the default gets proportionally more seeds (2x wider: 48 per axis, no
-# warning); past 64 per axis the lattice thins out and the command says so.
+# A region wider than the default (the study grid, 168 x 84 x 84 m) gets proportionally more
+# seeds (2x wider: 48 per axis, no warning); past 64 per axis the lattice thins out and the
+# command says so.
 eglider_cli_case(equilibria_wide_region_scaled CODE 0
-                 ARGS equilibria campaigns/reference.toml --qm 0 --region -600,600,-600,600,-600,600
+                 ARGS equilibria campaigns/reference.toml --qm 0 --region -140,196,-84,84,-84,84
                  STDOUT "177\\.45254[0-9] +0\\.000000 +0\\.000000")
 eglider_cli_case(equilibria_very_wide_region_warns CODE 0
                  ARGS equilibria campaigns/reference.toml --qm 0
                       --region -60000,60000,-600,600,-600,600
-                 STDERR "warning: --region: 64 seeds per axis lie 1875 m apart, coarser than the default region's 25 m")
+                 STDERR "warning: --region: 64 seeds per axis lie 1875 m apart, coarser than the default region's 7 m")

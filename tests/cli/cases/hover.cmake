@@ -16,7 +16,7 @@ eglider_cli_case(hover_sweep_tables CODE 0
                  ARGS hover ${HOVER_DEFAULT} --points 13 --sweep distance_au=0.4
                  STDOUT "sweep +distance_au.*held fixed: the plasma field.*distance_au = 0\\.4 AU")
 # No field: no charge hovers anywhere, and the JSON says null rather than printing inf or NaN.
-eglider_cli_case(hover_no_field_null CODE 0 ARGS hover campaigns/reference.toml --points 5 --json
+eglider_cli_case(hover_no_field_null CODE 0 ARGS hover ${EGLIDER_CLI_DATA}/minimal.toml --points 5 --json
                  STDOUT "\"qm\": null,.*\"note\": \"E_x = 0")
 eglider_cli_case(hover_out_file CODE 0
                  ARGS hover ${HOVER_DEFAULT} --points 13 --sweep radius=0.1,1 --sweep distance_au=2.2
@@ -47,3 +47,10 @@ eglider_cli_case(hover_sweep_no_values CODE 2 ARGS hover ${HOVER_DEFAULT} --swee
 eglider_cli_case(hover_sweep_twice CODE 2
                  ARGS hover ${HOVER_DEFAULT} --sweep radius=0.1 --sweep radius=0.2
                  STDERR "--sweep radius: given twice")
+
+# The study's Sec. IV.B: hovering over the sunlit face needs Q/M "of the order of 1e-5 C/kg".
+# The study reads it off Fig. 11, so half a decade either way, [3.2e-6, 3.2e-5] in magnitude,
+# at x = -42 m, where it finds stable sunlit hovering (docs/validation.md).
+eglider_cli_case(hover_study_order_of_magnitude CODE 0
+                 ARGS hover ${HOVER_DEFAULT} --from -42 --to -41 --points 2 --json
+                 STDOUT "\"x\": -42\\.0,\n +\"qm\": -(3\\.[2-9][0-9]*e-06|[4-9](\\.[0-9]+)?e-06|[12](\\.[0-9]+)?e-05|3(\\.[01][0-9]*)?e-05),")

@@ -1,11 +1,11 @@
 # `eglider zvc`: JSON keys, the summary, the HDF5 output, and bad input (exit 2, no file left).
 set(ZVC_DEFAULT campaigns/default.toml)
-set(ZVC_QM -6.5642e-5)  # the default campaign's hover charge-to-mass ratio (C/kg)
+set(ZVC_QM -7.519e-6)  # the study's Fig. 9 case Q = -10 uC on its 1.33 kg spacecraft (C/kg)
 set(ZVC_BAD ${EGLIDER_CLI_OUT}/zvc_bad.h5)
 
 eglider_cli_case(zvc_json_keys CODE 0
                  ARGS zvc ${ZVC_DEFAULT} --qm ${ZVC_QM} --resolution 64,48 --backend cpu --json
-                 STDOUT "\"plane\": \"xy\",\n +\"axes\": \\[\n +\"x\",\n +\"y\"\n +\\],\n +\"normal_axis\": \"z\",\n +\"offset_m\": 0\\.0,\n +\"extent_m\": \\[\n +-56\\.0,.*\"resolution\": \\[\n +64,\n +48\n +\\],\n +\"charge_to_mass_C_kg\": -6\\.5642e-05,\n +\"backend\": \"cpu\",\n +\"device\": \"CPU.*\"U_min_m2_s2\": -[0-9].*\"U_max_m2_s2\": -?[0-9].*\"runtime_s\": [0-9].*\"equilibria\": \\[\n +{\n +\"position_m\": \\[.*\"class\": \"(stable|gyroscopically_stable|unstable)\",\n +\"mode_type\": \"[a-z x]+\",.*\"jacobi_C_m2_s2\": -?[0-9].*\"field\": {.*\"synthetic\": true.*\"convention\": \"U\\(r\\) = -mu/r - N\\^2/2 \\(3x\\^2 - z\\^2\\) \\+ \\(Q/M\\) phi_e\\(r\\) - a_p \\. r \\(study eq\\. 37\\), RIC frame; Jacobi integral C = \\|v\\|\\^2 \\+ 2U, motion confined to 2U\\(r\\) <= C\",\n +\"units\": {\n +\"U\": \"m2 s-2\"")
+                 STDOUT "\"plane\": \"xy\",\n +\"axes\": \\[\n +\"x\",\n +\"y\"\n +\\],\n +\"normal_axis\": \"z\",\n +\"offset_m\": 0\\.0,\n +\"extent_m\": \\[\n +-56\\.0,.*\"resolution\": \\[\n +64,\n +48\n +\\],\n +\"charge_to_mass_C_kg\": -7\\.519e-06,\n +\"backend\": \"cpu\",\n +\"device\": \"CPU.*\"U_min_m2_s2\": -[0-9].*\"U_max_m2_s2\": -?[0-9].*\"runtime_s\": [0-9].*\"equilibria\": \\[\n +{\n +\"position_m\": \\[.*\"class\": \"(stable|gyroscopically_stable|unstable)\",\n +\"mode_type\": \"[a-z x]+\",.*\"jacobi_C_m2_s2\": -?[0-9].*\"field\": {.*\"synthetic\": true.*\"convention\": \"U\\(r\\) = -mu/r - N\\^2/2 \\(3x\\^2 - z\\^2\\) \\+ \\(Q/M\\) phi_e\\(r\\) - a_p \\. r \\(study eq\\. 37\\), RIC frame; Jacobi integral C = \\|v\\|\\^2 \\+ 2U, motion confined to 2U\\(r\\) <= C\",\n +\"units\": {\n +\"U\": \"m2 s-2\"")
 # --charge is in coulomb: -1.33e-4 C on the 1.33 kg spacecraft is Q/M = -1e-4 C/kg.
 eglider_cli_case(zvc_charge_over_mass CODE 0
                  ARGS zvc ${ZVC_DEFAULT} --charge -1.33e-4 --plane yz --offset -42

@@ -13,14 +13,14 @@ mkdir -p "$work"
 cd "$work"
 campaign=$source_dir/campaigns/default.toml
 
-# The default campaign (SYNTHETIC pic-like field) with 300 samples, and its analyses at the
-# campaign's charge-to-mass ratio.
+# The default campaign (SYNTHETIC study-calibrated field) with 300 samples, and its analyses at
+# the campaign's charge-to-mass ratio.
 "$eglider" run "$campaign" --samples 300 --backend cpu --no-report --out results.h5 --quiet
-"$eglider" zvc "$campaign" --qm -6.56417e-5 --resolution 256,128 --backend cpu --out zvc.h5 \
+"$eglider" zvc "$campaign" --qm -5.05072e-6 --resolution 256,128 --backend cpu --out zvc.h5 \
   >/dev/null
 "$eglider" hover "$campaign" --sweep radius=0.065,0.1,0.25 --sweep distance_au=0.4,1,2.2 \
   --out hover.h5 >/dev/null
-"$eglider" equilibria "$campaign" --qm -6.56417e-5 --out equilibria.h5 >/dev/null
+"$eglider" equilibria "$campaign" --qm -5.05072e-6 --out equilibria.h5 >/dev/null
 
 # A tiny basin around the default hover point: 12 x 12 starts for six hours.
 cat >basin.toml <<'TOML'
@@ -38,14 +38,14 @@ period_days = 365.25
 [spacecraft]
 mass = 1.33
 radius = 0.065
-charge_to_mass = -6.56417e-5
+charge_to_mass = -5.05072e-6
 srp = "cannonball"
 c_abs = 0.14
 c_spec = 0.43
 c_diff = 0.43
 [field]
 source = "synthetic"
-model = "pic-like"
+model = "study-calibrated"
 outside = "error"
 [initial]
 position = [-42.0, 0.0, 0.0]

@@ -159,7 +159,12 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
   CHECK(json["spacecraft"]["c_spec"] == 0.43);
   CHECK(json["sun"]["flux_1au"] == 1361.0);
   CHECK(json["sun"]["shadow"] == "none");
-  CHECK(json["field"] == nlohmann::json{{"source", "none"}, {"outside", "zero"}, {"scale", 1.0}});
+  CHECK(json["field"] == nlohmann::json{{"source", "synthetic"},
+                                        {"model", "study-calibrated"},
+                                        {"outside", "zero"},
+                                        {"scale", 1.0},
+                                        {"parameters", nlohmann::json::object()},
+                                        {"grid", "study"}});
   CHECK(json["initial"]["position"] == std::vector<double>{177.453, 0.0, 0.0});
   CHECK(json["propagation"]["integrator"] == "dopri5");
   CHECK(json["propagation"]["duration"] == 86400.0);

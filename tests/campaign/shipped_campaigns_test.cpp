@@ -62,7 +62,12 @@ TEST_CASE("reference campaign resolves to the study's Tables 1-2", "[campaign]")
   CHECK(s.spacecraft.c_diff == 0.43);
   CHECK(s.sun.flux_1au_W_m2 == 1361.0);
   CHECK(s.sun.shadow == ShadowChoice::kNone);
-  CHECK(s.field.source == FieldSourceChoice::kNone);
+  // The SYNTHETIC stand-in for the study's PIC field on the study's grid; Q = 0 here, so the zero
+  // field beyond the grid's edge, where the Q = 0 point lies, changes nothing.
+  CHECK(s.field.source == FieldSourceChoice::kSynthetic);
+  CHECK(s.field.model == "study-calibrated");
+  CHECK(s.field.grid == SyntheticGridChoice::kStudy);
+  CHECK(s.field.outside == OutsidePolicyChoice::kZero);
   CHECK(s.initial.velocity_m_s == std::array<double, 3>{0.0, 0.0, 0.0});
   CHECK(s.propagation.integrator == IntegratorChoice::kDopri5);
   CHECK(s.propagation.duration_s == 86400.0);

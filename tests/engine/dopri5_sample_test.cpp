@@ -20,10 +20,10 @@ namespace {
 
 CampaignSettings divergent_default_campaign() {
   std::string toml(default_campaign_toml());
-  const std::string narrow = "sigma = 1.3e-6";
+  const std::string narrow = "sigma = 1.0e-7";
   const auto at = toml.find(narrow);
   REQUIRE(at != std::string::npos);
-  toml.replace(at, narrow.size(), "sigma = 3.0e-5");  // about 45 % of the nominal Q/M
+  toml.replace(at, narrow.size(), "sigma = 2.3e-6");  // about 45 % of the nominal Q/M
   CampaignSettings settings = parse_campaign_toml(toml, "divergent default");
   settings.propagation.duration_s = 6.0 * 3600.0;
   return settings;

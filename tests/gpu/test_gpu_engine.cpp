@@ -60,8 +60,8 @@ TEST_CASE("GPU campaign backend reproduces the CPU backend on the default campai
 // campaign whose samples end in different ways at different times.
 TEST_CASE("GPU engine tunings give bit-identical results", "[gpu]") {
   std::string toml(default_campaign_toml());
-  const std::string narrow = "sigma = 1.3e-6";
-  toml.replace(toml.find(narrow), narrow.size(), "sigma = 3.0e-5");
+  const std::string narrow = "sigma = 1.0e-7";
+  toml.replace(toml.find(narrow), narrow.size(), "sigma = 2.3e-6");  // about 45 % of Q/M
   CampaignSettings settings = parse_campaign_toml(toml, "divergent default");
   settings.propagation.duration_s = 6.0 * 3600.0;
   const EngineSettings engine = make_engine_settings(settings);

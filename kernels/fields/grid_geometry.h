@@ -28,6 +28,16 @@ struct GridGeometry {
   FieldSymmetry symmetry;
 };
 
+// A point this close to a mirror plane, in cells, is on it. The mirrored interpolant has a kink
+// there, and its gradient is taken as the mean of both one-sided slopes; a point a rounding error
+// off the plane (y = 1e-12 m from a trajectory or a root search) must get that same gradient,
+// not the one-sided slope of the side it landed on.
+constexpr double kMirrorPlaneTolerance_cells = 1e-9;
+
+EGLIDER_HD bool on_mirror_plane(double coordinate_m, double spacing_m) {
+  return std::fabs(coordinate_m) <= kMirrorPlaneTolerance_cells * spacing_m;
+}
+
 // Where r lands in the stored domain once mirrored, and which E components flip sign.
 struct MirroredPoint {
   Vec3 r_ric_m;

@@ -88,12 +88,12 @@ EGLIDER_HD FieldGradientSample trilinear_with_gradient(const GridGeometry& g, co
     detail::accumulate(d_dy, wx * sy * wz / g.spacing_m.y, node);
     detail::accumulate(d_dz, wx * wy * sz / g.spacing_m.z, node);
   }
-  // On a mirror plane the mirrored interpolant has a kink: take the mean of both one-sided
-  // derivatives, which is 0 for components even about the plane (E_x, phi and the other
-  // transverse component) and the stored slope for the odd one.
-  if (mirrors_y(g.symmetry) && r.y == 0.0)
+  // On a mirror plane (within kMirrorPlaneTolerance_cells) the mirrored interpolant has a kink:
+  // take the mean of both one-sided derivatives, which is 0 for components even about the plane
+  // (E_x, phi and the other transverse component) and the stored slope for the odd one.
+  if (mirrors_y(g.symmetry) && on_mirror_plane(r.y, g.spacing_m.y))
     d_dy[0] = d_dy[2] = d_dy[3] = 0.0;
-  if (mirrors_z(g.symmetry) && r.z == 0.0)
+  if (mirrors_z(g.symmetry) && on_mirror_plane(r.z, g.spacing_m.z))
     d_dz[0] = d_dz[1] = d_dz[3] = 0.0;
   const double s[3] = {1.0, m.sign_y, m.sign_z};
   out.value = {{value[0], s[1] * value[1], s[2] * value[2]}, value[3], true};

@@ -27,7 +27,8 @@ AnalysisModel make_analysis_model(const CampaignSettings& settings) {
 
 AnalysisModel make_analysis_model(const CampaignSettings& settings, const CampaignField& field) {
   require_circular_orbit(settings);
-  AnalysisModel model{make_dynamics_model(settings), field, settings.body.radius_m};
+  AnalysisModel model{make_dynamics_model(settings), field, settings.body.radius_m,
+                      settings.spacecraft.radius_m};
   // With e = 0 the full model's frame terms are the CW terms; U is written for CW.
   model.dynamics.frame.kind = FrameModelKind::kClohessyWiltshire;
   return model;

@@ -22,7 +22,15 @@ struct AnalysisModel {
   DynamicsModel dynamics;  // charge_to_mass_C_kg is the campaign's; analyses override it
   CampaignField field;
   double body_radius_m;
+  double spacecraft_radius_m;  // the campaign's; a sweep's radius changes only the SRP area
 };
+
+// The propagators' impact sphere: closer than this the spacecraft's surface touches the body, so
+// the analyses mask it as "inside the body" (altitudes stay |r| - body radius, the centre's height
+// above the surface, as in every output).
+inline double impact_radius_m(const AnalysisModel& model) {
+  return model.body_radius_m + model.spacecraft_radius_m;
+}
 
 // Refuses (InputError) an eccentric orbit: U exists only in the autonomous CW frame. The full
 // model with e = 0 is the CW model and is accepted.

@@ -7,11 +7,11 @@
 
 namespace eglider {
 
-BasinClass classify_basin_pixel(const SampleResult& result, Vec3 initial_m, double body_radius_m,
+BasinClass classify_basin_pixel(const SampleResult& result, Vec3 initial_m, double impact_radius_m,
                                 const std::vector<Equilibrium>& equilibria, double capture_radius_m,
                                 int* captured_by) {
   *captured_by = -1;
-  if (norm(initial_m) <= body_radius_m)
+  if (norm(initial_m) <= impact_radius_m)
     return BasinClass::kInsideBody;
   switch (result.outcome) {
     case SampleOutcome::kHeld:
@@ -67,9 +67,10 @@ BasinMap make_basin_map(const CampaignSettings& settings, const CampaignField& f
   map.captured_by.resize(pixels);
   for (std::size_t i = 0; i < pixels; ++i) {
     const SampleResult& r = outputs.results[i];
-    const BasinClass c = classify_basin_pixel(
-        r, basin_pixel_position(map.grid, static_cast<long long>(i)), settings.body.radius_m,
-        map.equilibria, basin.capture_radius_m, &map.captured_by[i]);
+    const BasinClass c =
+        classify_basin_pixel(r, basin_pixel_position(map.grid, static_cast<long long>(i)),
+                             settings.body.radius_m + settings.spacecraft.radius_m, map.equilibria,
+                             basin.capture_radius_m, &map.captured_by[i]);
     map.classes[i] = static_cast<std::uint8_t>(c);
     map.hold_time_s[i] = c == BasinClass::kInsideBody ? 0.0 : r.hold_time_s;
     ++map.counts[static_cast<int>(c)];

@@ -48,7 +48,7 @@ struct BasinMap {
 
 // `equilibria` are candidates for capture; those within capture_radius of the hold centre are
 // the target itself and are dropped.
-BasinClass classify_basin_pixel(const SampleResult& result, Vec3 initial_m, double body_radius_m,
+BasinClass classify_basin_pixel(const SampleResult& result, Vec3 initial_m, double impact_radius_m,
                                 const std::vector<Equilibrium>& equilibria, double capture_radius_m,
                                 int* captured_by);
 

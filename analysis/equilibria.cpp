@@ -67,7 +67,7 @@ class Search {
   bool admissible(Vec3 r) const {
     const auto& b = settings_.region_m;
     return r.x >= b[0] && r.x <= b[1] && r.y >= b[2] && r.y <= b[3] && r.z >= b[4] && r.z <= b[5] &&
-           norm(r) > model_.body_radius_m && field_.sample(r).inside_domain;
+           norm(r) > impact_radius_m(model_) && field_.sample(r).inside_domain;
   }
 
   Vec3 gradient(Vec3 r) const { return potential_gradient_m_s2(dynamics_, field_, r); }

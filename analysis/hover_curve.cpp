@@ -20,7 +20,7 @@ std::vector<HoverRow> hover_curve(const AnalysisModel& model, const HoverCurveSe
     const double x = i == settings.points - 1
                          ? settings.to_m
                          : settings.from_m + span_m * i / (settings.points - 1);
-    if (std::fabs(x) <= model.body_radius_m)
+    if (std::fabs(x) <= impact_radius_m(model))
       continue;
     const Vec3 r{x, 0.0, 0.0};
     // With Q = 0 the electric term vanishes, so grad U is minus everything Q E must balance.
@@ -84,18 +84,23 @@ std::vector<HoverSweepCurve> sweep_hover(const AnalysisModel& campaign_model,
                                          double campaign_radius_m, HoverSweepParameter parameter,
                                          const std::vector<double>& values,
                                          const HoverCurveSettings& settings,
-                                         const std::vector<HoverRow>& campaign_rows) {
+                                         const std::vector<HoverRow>& campaign_rows,
+                                         const FieldAtDistance& field_at_distance) {
   std::vector<HoverSweepCurve> curves;
   for (double value : values) {
-    const AnalysisModel model =
-        parameter == HoverSweepParameter::kRadius
-            ? with_spacecraft_radius(campaign_model, campaign_radius_m, value)
-            : at_heliocentric_distance(campaign_model, value);
+    AnalysisModel model = parameter == HoverSweepParameter::kRadius
+                              ? with_spacecraft_radius(campaign_model, campaign_radius_m, value)
+                              : at_heliocentric_distance(campaign_model, value);
+    const bool rescaled = parameter == HoverSweepParameter::kDistance && field_at_distance;
+    if (rescaled)
+      model.field = field_at_distance(value);
     HoverSweepCurve curve{value,
                           model.dynamics.frame.orbit.mean_motion_rad_s,
                           srp_at_body_m_s2(model.dynamics),
                           hover_curve(model, settings),
-                          {}};
+                          {},
+                          rescaled && model.field.data ? model.field.data->metadata.plasma_scaling
+                                                       : nlohmann::ordered_json()};
     // Same settings, same model geometry: row i is at the same x in every curve.
     for (size_t i = 0; i < curve.rows.size(); ++i) {
       const auto& swept = curve.rows[i].hover;

@@ -4,8 +4,11 @@
 // (analysis/stability.h), and the study's sensitivity sweeps over the spacecraft radius (Table 3)
 // and the heliocentric distance (Table 4).
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/analysis_model.h"
 #include "analysis/stability.h"
@@ -53,8 +56,13 @@ AnalysisModel with_spacecraft_radius(AnalysisModel model, double campaign_radius
 
 // The body moved to a circular orbit of radius d: the SRP flux scales as 1/d^2 and N follows
 // Kepler's third law from the campaign's own N, N(d) = N (a / d)^(3/2), so d = a reproduces the
-// campaign exactly. The plasma field is held unchanged (the study's assumption, Table 4).
+// campaign exactly. The plasma field is held unchanged (the study's assumption, Table 4) unless
+// the sweep gives a field for each distance (FieldAtDistance).
 AnalysisModel at_heliocentric_distance(AnalysisModel model, double distance_au);
+
+// The campaign's field regenerated at a distance (AU): the heliocentric plasma scaling. Empty:
+// the field is held.
+using FieldAtDistance = std::function<CampaignField(double distance_au)>;
 
 // |a_p| in sunlight at the body's distance (the CW frame's semi-major axis), m/s^2.
 double srp_at_body_m_s2(const DynamicsModel& dynamics);
@@ -72,6 +80,9 @@ struct HoverSweepCurve {
   // |Q/M| / |Q/M of the campaign| at the same x; empty where either is undefined or the
   // campaign's is zero.
   std::vector<std::optional<double>> qm_normalized;
+  // The curve's field scaling (FieldMetadata::plasma_scaling); null when the field is the
+  // campaign's.
+  nlohmann::ordered_json plasma_scaling;
 };
 
 // `campaign_rows` is hover_curve(campaign_model, settings): the normalisation's reference.
@@ -79,6 +90,7 @@ std::vector<HoverSweepCurve> sweep_hover(const AnalysisModel& campaign_model,
                                          double campaign_radius_m, HoverSweepParameter parameter,
                                          const std::vector<double>& values,
                                          const HoverCurveSettings& settings,
-                                         const std::vector<HoverRow>& campaign_rows);
+                                         const std::vector<HoverRow>& campaign_rows,
+                                         const FieldAtDistance& field_at_distance = {});
 
 }  // namespace eglider

@@ -31,14 +31,14 @@ std::vector<double> axis_coordinates_m(double low, double high, int pixels) {
 // Rows are dealt out round-robin; each pixel is a pure function of its position, so the map is
 // the same whatever the thread count.
 template <class Field>
-void evaluate_rows_cpu(const DynamicsModel& dynamics, const Field& field, double body_radius_m,
+void evaluate_rows_cpu(const DynamicsModel& dynamics, const Field& field, double impact_radius_m,
                        int threads, ZeroVelocityMap* map) {
   const int columns = map->columns(), rows = map->rows();
   auto work = [&](int first) {
     for (int j = first; j < rows; j += threads)
       for (int i = 0; i < columns; ++i) {
         const MapPixel p =
-            potential_map_pixel(dynamics, field, body_radius_m,
+            potential_map_pixel(dynamics, field, impact_radius_m,
                                 plane_point_m(map->axes, map->axis0_m[i], map->axis1_m[j]));
         const size_t index = static_cast<size_t>(j) * columns + i;
         map->potential_m2_s2[index] = p.potential_m2_s2;
@@ -57,7 +57,7 @@ void evaluate_gpu(const AnalysisModel& model, const DynamicsModel& dynamics, Zer
 #ifdef EGLIDER_HAVE_CUDA
   GpuPotentialMap gpu = std::visit(
       [&](const auto& field) {
-        return potential_map_gpu(dynamics, field, model.body_radius_m, map->axes, map->axis0_m,
+        return potential_map_gpu(dynamics, field, impact_radius_m(model), map->axes, map->axis0_m,
                                  map->axis1_m);
       },
       model.field.sampler);
@@ -175,7 +175,7 @@ ZeroVelocityMap compute_zero_velocity_map(const AnalysisModel& model, double cha
         std::min(settings.threads > 0 ? settings.threads : default_cpu_threads(), settings.rows);
     std::visit(
         [&](const auto& field) {
-          evaluate_rows_cpu(dynamics, field, model.body_radius_m, threads, &map);
+          evaluate_rows_cpu(dynamics, field, impact_radius_m(model), threads, &map);
         },
         model.field.sampler);
     map.backend = "cpu";

@@ -20,6 +20,9 @@ struct FieldMetadata {
   nlohmann::ordered_json model_parameters = nlohmann::ordered_json::object();
   nlohmann::ordered_json plasma_parameters = nlohmann::ordered_json::object();
   std::string provenance;  // input file, tool and version that produced the grid
+  // How a synthetic model's plasma was scaled to the body's heliocentric distance
+  // (describe_plasma_scaling); null when it was not (the parameters as given).
+  nlohmann::ordered_json plasma_scaling;
 };
 
 struct FieldData {

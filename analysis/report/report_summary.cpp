@@ -3,6 +3,7 @@
 
 #include "analysis/report/report_campaign.h"
 #include "analysis/report/report_html.h"
+#include "host/model/field_description.h"
 
 namespace eglider {
 namespace {
@@ -57,6 +58,11 @@ std::vector<std::pair<std::string, std::string>> model_rows(const CampaignResult
   return rows;
 }
 
+long long left_field_samples(const CampaignResults& r) {
+  const auto code = static_cast<std::size_t>(SampleOutcome::kLeftField);
+  return code < r.counts.size() ? r.counts[code] : 0;
+}
+
 std::vector<std::pair<std::string, std::string>> field_rows(const CampaignResults& r) {
   std::vector<std::pair<std::string, std::string>> rows;
   rows.emplace_back("synthetic",
@@ -68,6 +74,9 @@ std::vector<std::pair<std::string, std::string>> field_rows(const CampaignResult
   const nlohmann::ordered_json file = json_at(r.resolved, {"field", "file"});
   if (!file.is_null())
     rows.emplace_back("file", json_text(file));
+  const std::string exits = field_domain_exits_text(r.field, left_field_samples(r), r.samples());
+  if (!exits.empty())
+    rows.emplace_back("samples at the domain's edge", exits);
   return rows;
 }
 
@@ -148,6 +157,10 @@ ReportSection summary_section(const CampaignResults& r) {
                         {"hold", json_at(r.resolved, {"hold"})}};
   s.numbers["field_synthetic"] = r.field_synthetic;
   s.numbers["field"] = r.field;
+  // Under outside = "zero" nothing ends at the edge, so nothing is counted there.
+  const bool undetected = r.field.value("outside", "") == "zero";
+  s.numbers["samples_left_field_domain"] =
+      undetected ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(left_field_samples(r));
   s.numbers["dispersions"] = dispersion_numbers;
   return s;
 }

@@ -12,7 +12,9 @@
 #include "host/base/memory_limit.h"
 #include "host/cli/cli.h"
 #include "host/cli/option_values.h"
+#include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
+#include "host/model/model_factory.h"
 #include "host/outputs/hover_file.h"
 
 namespace eglider {
@@ -79,6 +81,21 @@ void require_curves_memory(
                  bytes);
 }
 
+// --plasma-scaling overrides the campaign's key, with the loader's checks: only a synthetic model
+// can be generated again at another distance.
+void apply_plasma_scaling_option(const std::string& option, CampaignSettings& settings) {
+  if (option.empty())
+    return;
+  settings.field.plasma_scaling = *find_choice(kPlasmaScalingChoices, option);
+  if (settings.field.plasma_scaling == PlasmaScalingChoice::kSolarWind &&
+      settings.field.source != FieldSourceChoice::kSynthetic) {
+    throw InputError(fmt::format(
+        "--plasma-scaling solar-wind: {}: field.source = \"{}\"; only a synthetic model can be "
+        "generated again at another distance (a field file holds one PIC run's plasma)",
+        settings.source_path, choice_name(kFieldSourceChoices, settings.field.source)));
+  }
+}
+
 }  // namespace
 
 void add_hover_command(CLI::App& app, HoverOptions& o) {
@@ -97,6 +114,10 @@ void add_hover_command(CLI::App& app, HoverOptions& o) {
       ->check(CLI::Range(2, 1000000));
   cmd->add_option("--sweep", o.sweeps,
                   "radius=R1,R2,... (m) or distance_au=D1,D2,... (AU); repeatable");
+  cmd->add_option("--plasma-scaling", o.plasma_scaling,
+                  "none or solar-wind: hold the synthetic field, or regenerate it at each swept "
+                  "distance from solar-wind laws (default: the campaign's field.plasma_scaling)")
+      ->check(CLI::IsMember(choice_list_strings(kPlasmaScalingChoices)));
   cmd->add_flag("--json", o.json, "Print one JSON object");
   cmd->add_option("--out", o.out, "Also write the curves to this HDF5 file");
 }
@@ -112,7 +133,8 @@ int run_hover_command(const HoverOptions& o) {
     }
   }
   require_curves_memory(o.points, requests);
-  const CampaignSettings settings = load_campaign_file(o.campaign_path);
+  CampaignSettings settings = load_campaign_file(o.campaign_path);
+  apply_plasma_scaling_option(o.plasma_scaling, settings);
   if (!o.out.empty())
     check_hdf5_output("--out", o.out, settings);
   HoverReport report{settings, make_analysis_model(settings), {}, {}, {}};
@@ -132,9 +154,18 @@ int run_hover_command(const HoverOptions& o) {
     const double campaign_value = parameter == HoverSweepParameter::kRadius
                                       ? settings.spacecraft.radius_m
                                       : settings.orbit.semi_major_axis_au;
+    // With the plasma scaling the campaign's synthetic model is generated again at each distance.
+    const FieldAtDistance field_at_distance =
+        settings.field.plasma_scaling == PlasmaScalingChoice::kSolarWind
+            ? FieldAtDistance([&settings](double distance_au) {
+                CampaignSettings at = settings;
+                at.orbit.semi_major_axis_au = distance_au;
+                return make_campaign_field(at);
+              })
+            : FieldAtDistance();
     report.sweeps.push_back({parameter, campaign_value,
                              sweep_hover(report.model, settings.spacecraft.radius_m, parameter,
-                                         values, report.range, report.rows)});
+                                         values, report.range, report.rows, field_at_distance)});
   }
   if (!o.out.empty())
     write_hover_file(o.out, report);

@@ -15,6 +15,7 @@ struct HoverOptions {
   std::vector<std::string> sweeps;  // "radius=R1,R2,..." or "distance_au=D1,D2,..."
   bool json = false;
   std::string out;
+  std::string plasma_scaling;  // "none" or "solar-wind"; empty: the campaign's field.plasma_scaling
 };
 
 // `eglider hover CAMPAIGN.toml`: the Q/M that hovers on the sub-solar line, its stability, and

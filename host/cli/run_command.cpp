@@ -38,13 +38,38 @@
 namespace eglider {
 namespace {
 
-nlohmann::ordered_json summary_json(const OutcomeSummary& summary, const RunInfo& info,
+// The samples that reached the edge of a gridded field's domain: counted (outcome left_field)
+// under outside = "error", undetected under "zero"; one warning per run on stderr when there is
+// something to say, and the same text in --json.
+std::string field_domain_text(const CampaignSettings& settings, const FieldData* field,
+                              const OutcomeSummary& summary) {
+  const auto left = summary.counts[static_cast<int>(SampleOutcome::kLeftField)];
+  return field_domain_exits_text(describe_field(settings.field, field), left, summary.samples);
+}
+
+void warn_field_domain_exits(const CampaignSettings& settings, const FieldData* field,
+                             const OutcomeSummary& summary) {
+  const std::string text = field_domain_text(settings, field, summary);
+  if (!text.empty())
+    std::cerr << "eglider: warning: " << text << '\n';
+}
+
+nlohmann::ordered_json summary_json(const CampaignSettings& settings, const FieldData* field,
+                                    const OutcomeSummary& summary, const RunInfo& info,
                                     const std::string& output) {
   nlohmann::ordered_json json;
   json["samples"] = summary.samples;
   json["backend"] = info.backend;
   json["device"] = info.device;
   json["outcomes"] = outcome_counts_json(summary);
+  const bool undetected = field && settings.field.outside == OutsidePolicyChoice::kZero;
+  json["samples_left_field_domain"] =
+      undetected
+          ? nlohmann::ordered_json(nullptr)
+          : nlohmann::ordered_json(summary.counts[static_cast<int>(SampleOutcome::kLeftField)]);
+  const std::string note = field_domain_text(settings, field, summary);
+  json["field_domain_note"] =
+      note.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(note);
   json["hold_probability"] = summary.hold_probability.estimate;
   json["hold_probability_ci95"] = {summary.hold_probability.low, summary.hold_probability.high};
   json["runtime_s"] = info.runtime_s;
@@ -193,6 +218,7 @@ int run_basin_campaign(const RunOptions& o, const CampaignSettings& settings,
   const CampaignRun run =
       run_campaign(settings, request, [&](long long done) { reporter.update(done); });
   reporter.finish();
+  warn_field_domain_exits(settings, run.field.data.get(), run.summary);
   const BasinMap basin = make_basin_map(settings, run.field, run.outputs);
   remove_stale_report(output);
   write_via_partial(output, [&](const std::string& partial) {
@@ -203,7 +229,8 @@ int run_basin_campaign(const RunOptions& o, const CampaignSettings& settings,
   });
   const ReportOutcome report = report_after_run(output, o.no_report, request.samples);
   if (o.json) {
-    nlohmann::ordered_json json = summary_json(run.summary, run.info, output);
+    nlohmann::ordered_json json =
+        summary_json(settings, run.field.data.get(), run.summary, run.info, output);
     json["report"] =
         report.path ? nlohmann::ordered_json(*report.path) : nlohmann::ordered_json(nullptr);
     json["peak_host_bytes_estimate"] = bytes;
@@ -286,10 +313,12 @@ int run_run_command(const RunOptions& o) {
   reporter.finish();
   if (!ranks.is_root())
     return kExitSuccess;  // rank 0 wrote the file and reports
+  warn_field_domain_exits(settings, run.field.data.get(), run.summary);
   const ReportOutcome report = report_after_run(output, o.no_report, run.sample_count);
 
   if (o.json) {
-    nlohmann::ordered_json json = summary_json(run.summary, run.info, output);
+    nlohmann::ordered_json json =
+        summary_json(settings, run.field.data.get(), run.summary, run.info, output);
     json["report"] =
         report.path ? nlohmann::ordered_json(*report.path) : nlohmann::ordered_json(nullptr);
     json["first_sample"] = run.first_sample;

@@ -36,7 +36,8 @@ std::vector<SampleTrajectory> record_trajectories(const EngineSettings& settings
         [&](const auto& sampler) {
           using Field = std::decay_t<decltype(sampler)>;
           const TranslationalRhs<Field> rhs{setup.model, scaled(sampler, setup.field_scale)};
-          return propagate(rhs, settings.propagation, setup.initial, recorder);
+          return propagate(rhs, sample_propagation(settings, setup.spacecraft_radius_m),
+                           setup.initial, recorder);
         },
         field.sampler);
     if (trajectory.t_s.empty() || trajectory.t_s.back() != run.t_final_s) {

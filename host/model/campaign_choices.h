@@ -25,6 +25,8 @@ inline constexpr ChoiceTable<OutsidePolicyChoice, 2> kOutsidePolicyChoices{
     {{"zero", OutsidePolicyChoice::kZero}, {"error", OutsidePolicyChoice::kError}}};
 inline constexpr ChoiceTable<SyntheticGridChoice, 2> kSyntheticGridChoices{
     {{"study", SyntheticGridChoice::kStudy}, {"full", SyntheticGridChoice::kFull}}};
+inline constexpr ChoiceTable<PlasmaScalingChoice, 2> kPlasmaScalingChoices{
+    {{"none", PlasmaScalingChoice::kNone}, {"solar-wind", PlasmaScalingChoice::kSolarWind}}};
 inline constexpr ChoiceTable<IntegratorChoice, 2> kIntegratorChoices{
     {{"rk4", IntegratorChoice::kRk4}, {"dopri5", IntegratorChoice::kDopri5}}};
 

@@ -75,6 +75,8 @@ const std::vector<KeySpec> kFieldKeys{
     {"grid", "study or full (source = \"synthetic\")"},
     {"grid_extent", "[x0, x1, y0, y1, z0, z1] in RIC, m (grid = \"full\")"},
     {"grid_spacing", "node spacing, m (grid = \"full\")"},
+    {"plasma_scaling", "none or solar-wind (source = \"synthetic\")"},
+    {"electron_temperature_exponent", "a_e in T_e ~ d^-a_e (plasma_scaling = \"solar-wind\")"},
 };
 const std::vector<KeySpec> kInitialKeys{
     {"position", "initial position [x, y, z] in RIC, m"},
@@ -205,6 +207,13 @@ OrbitSection parse_orbit(const TomlTableReader& r) {
   o.period_days = r.number("period_days");
   if (o.period_days)
     check_positive(r, "period_days", *o.period_days, "days");
+  // A key that changes nothing is refused, never silently ignored: under CW the frame rotates
+  // uniformly and no term depends on the anomaly.
+  if (o.model == OrbitModelChoice::kCw && r.has("true_anomaly0_deg")) {
+    r.fail("true_anomaly0_deg",
+           "has no effect with orbit.model = \"cw\" (the Clohessy-Wiltshire frame rotates "
+           "uniformly); remove it or set orbit.model = \"full\"");
+  }
   o.true_anomaly0_deg = r.number_or("true_anomaly0_deg", 0.0);
   return o;
 }
@@ -355,6 +364,30 @@ void parse_synthetic_grid(const TomlTableReader& r, FieldSection& f) {
   check_positive(r, "grid_spacing", f.grid_spacing_m, "m");
 }
 
+// Only a synthetic model can be generated again at another distance. A field file holds one PIC
+// run's plasma: rescaling its E and phi by a factor would keep the run's sheath thickness and
+// wake, which are exactly what changes with distance, so it is refused (docs/campaign-format.md).
+void parse_plasma_scaling(const TomlTableReader& r, FieldSection& f) {
+  f.plasma_scaling =
+      read_choice(r, "plasma_scaling", kPlasmaScalingChoices, PlasmaScalingChoice::kNone);
+  const bool scaled = f.plasma_scaling == PlasmaScalingChoice::kSolarWind;
+  if (scaled && f.source != FieldSourceChoice::kSynthetic) {
+    r.fail("plasma_scaling",
+           f.source == FieldSourceChoice::kFile
+               ? "a field file (PIC data) cannot be rescaled with heliocentric distance: its "
+                 "sheath and wake are those of the run that made it; use a file computed at "
+                 "this distance, or a synthetic model, or plasma_scaling = \"none\""
+               : "only a synthetic model (source = \"synthetic\") has plasma parameters to "
+                 "scale; use plasma_scaling = \"none\"");
+  }
+  if (!scaled && r.has("electron_temperature_exponent"))
+    r.fail("electron_temperature_exponent", "only used with plasma_scaling = \"solar-wind\"");
+  f.electron_temperature_exponent = r.number_or("electron_temperature_exponent", 0.5);
+  r.check(f.electron_temperature_exponent >= -0.5 && f.electron_temperature_exponent <= 1.5,
+          "electron_temperature_exponent", f.electron_temperature_exponent,
+          "must be within [-0.5, 1.5] (measured: 0.3 fast wind to 0.6 slow wind)");
+}
+
 FieldSection parse_field(const TomlTableReader& r) {
   FieldSection f;
   f.source = read_choice(r, "source", kFieldSourceChoices, FieldSourceChoice::kNone);
@@ -371,11 +404,12 @@ FieldSection parse_field(const TomlTableReader& r) {
   if (f.source == FieldSourceChoice::kSynthetic && f.model.empty()) {
     r.fail("model", "must name a synthetic field model");
   }
-  f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kZero);
+  f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kError);
   f.scale = r.number_or("scale", 1.0);
   r.check(f.scale >= 0.0, "scale", f.scale, "must be >= 0");
   parse_field_placement(r, f);
   parse_synthetic_grid(r, f);
+  parse_plasma_scaling(r, f);
   return f;
 }
 
@@ -415,14 +449,17 @@ PropagationSection parse_propagation(const TomlTableReader& r, const BodySection
 }
 
 InitialSection parse_initial(const TomlTableReader& r, const BodySection& body,
+                             const SpacecraftSection& spacecraft,
                              const PropagationSection& propagation) {
   InitialSection i;
   i.position_m = r.required_vector3("position");
   const double distance = norm(i.position_m);
-  if (distance <= body.radius_m) {
-    r.fail("position", fmt::format("must lie outside the body: |position| = {} m is not > "
-                                   "body.radius = {} m",
-                                   distance, body.radius_m));
+  // The impact sphere: the spacecraft's surface touches the body's (docs/physics.md, Events).
+  const double impact_m = body.radius_m + spacecraft.radius_m;
+  if (distance <= impact_m) {
+    r.fail("position", fmt::format("must keep the spacecraft clear of the body: |position| = {} m "
+                                   "is not > body.radius + spacecraft.radius = {} m",
+                                   distance, impact_m));
   }
   if (distance >= propagation.escape_distance_m) {
     r.fail("position", fmt::format("must lie inside the escape sphere: |position| = {} m is not < "
@@ -553,7 +590,8 @@ CampaignSettings parse_campaign_toml(std::string_view text, const std::string& s
   settings.sun = parse_sun(sections.sun);
   settings.field = parse_field(sections.field);
   settings.propagation = parse_propagation(sections.propagation, settings.body);
-  settings.initial = parse_initial(sections.initial, settings.body, settings.propagation);
+  settings.initial =
+      parse_initial(sections.initial, settings.body, settings.spacecraft, settings.propagation);
   settings.hold = parse_hold(sections.hold, settings.initial);
   settings.basin = parse_basin(sections.basin, settings.campaign, settings.hold);
   if (settings.basin) {

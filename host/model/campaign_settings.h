@@ -17,6 +17,7 @@ enum class ShadowChoice { kNone, kCylindrical, kConical };
 enum class FieldSourceChoice { kNone, kUniform, kFile, kSynthetic };
 enum class OutsidePolicyChoice { kZero, kError };
 enum class SyntheticGridChoice { kStudy, kFull };
+enum class PlasmaScalingChoice { kNone, kSolarWind };
 enum class IntegratorChoice { kRk4, kDopri5 };
 enum class CampaignKind { kDispersion, kBasin };
 enum class BasinPlane { kXy, kXz, kYz };
@@ -77,6 +78,11 @@ struct FieldSection {
   SyntheticGridChoice grid;
   std::array<double, 6> grid_extent_m;  // for grid = "full": x0, x1, y0, y1, z0, z1 (RIC)
   double grid_spacing_m;                // for grid = "full"
+  // source = "synthetic": kNone uses the parameters as given at every distance (the study's
+  // assumption); kSolarWind takes them as the plasma at 1 AU and scales them to the orbit's
+  // semi-major axis (fields/synthetic/heliocentric_scaling.h).
+  PlasmaScalingChoice plasma_scaling;
+  double electron_temperature_exponent;  // T_e ~ d^-a_e, with plasma_scaling = "solar-wind"
 };
 
 struct InitialSection {

@@ -58,6 +58,9 @@ nlohmann::json field_to_json(const FieldSection& f) {
       json["model"] = f.model;
       json["parameters"] = f.parameters;
       json["grid"] = choice_name(kSyntheticGridChoices, f.grid);
+      json["plasma_scaling"] = choice_name(kPlasmaScalingChoices, f.plasma_scaling);
+      if (f.plasma_scaling == PlasmaScalingChoice::kSolarWind)
+        json["electron_temperature_exponent"] = f.electron_temperature_exponent;
       if (f.grid == SyntheticGridChoice::kFull) {
         json["grid_extent"] = f.grid_extent_m;
         json["grid_spacing"] = f.grid_spacing_m;

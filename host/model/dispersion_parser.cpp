@@ -246,6 +246,22 @@ DispersionSpec parse_dispersion(const TomlTableReader& r, const CampaignSettings
   if (!target)
     r.fail("target", "unknown target; " + suggest_name(spec.target, target_names(), "targets"));
   check_target_is_new(r, spec.target, earlier);
+  // Clohessy-Wiltshire has no true anomaly: the draw would change nothing.
+  if (spec.target == "orbit.true_anomaly0_deg" && nominal.orbit.model == OrbitModelChoice::kCw) {
+    r.fail("target",
+           "orbit.true_anomaly0_deg has no effect with orbit.model = \"cw\" (the "
+           "Clohessy-Wiltshire frame rotates uniformly); remove this table or set orbit.model = "
+           "\"full\"");
+  }
+  // The field is generated once, at the nominal distance: a drawn distance would move the SRP and
+  // the frame but not the plasma it claims to follow.
+  if (spec.target == "orbit.semi_major_axis_au" &&
+      nominal.field.plasma_scaling == PlasmaScalingChoice::kSolarWind) {
+    r.fail("target",
+           "orbit.semi_major_axis_au cannot be dispersed with field.plasma_scaling = "
+           "\"solar-wind\": the field is generated once, at the nominal distance; sweep the "
+           "distance with eglider hover --sweep distance_au=... instead");
+  }
 
   const DistributionRule& rule = read_distribution(r);
   spec.distribution = std::string(rule.name);

@@ -31,6 +31,9 @@ nlohmann::ordered_json describe_field(const FieldSection& field, const FieldData
                                 g.body_center_grid_m.z};
   json["symmetry"] = symmetry_name(g.symmetry);
   json["outside"] = field.outside == OutsidePolicyChoice::kError ? "error" : "zero";
+  // model_parameters above are those generated; at 1 AU they are in plasma_scaling.
+  json["plasma_scaling"] = data->metadata.plasma_scaling.is_null() ? nlohmann::ordered_json("none")
+                                                                   : data->metadata.plasma_scaling;
   json["scale"] = field.scale;
   return json;
 }
@@ -45,10 +48,34 @@ std::string field_summary_line(const FieldSection& field, const FieldData* data)
     return "none";
   }
   const GridGeometry& g = data->geometry;
-  return fmt::format("{}{} on {} x {} x {} nodes, symmetry {}, scale {}",
-                     data->metadata.synthetic ? "SYNTHETIC (not PIC data) " : "",
-                     data->metadata.source, g.nodes[0], g.nodes[1], g.nodes[2],
-                     symmetry_name(g.symmetry), field.scale);
+  const nlohmann::ordered_json& scaling = data->metadata.plasma_scaling;
+  return fmt::format(
+      "{}{} on {} x {} x {} nodes, symmetry {}, scale {}{}",
+      data->metadata.synthetic ? "SYNTHETIC (not PIC data) " : "", data->metadata.source,
+      g.nodes[0], g.nodes[1], g.nodes[2], symmetry_name(g.symmetry), field.scale,
+      scaling.is_null() ? ""
+                        : fmt::format(", plasma scaled from 1 AU to {} AU "
+                                      "(solar-wind, T_e ~ d^-{})",
+                                      scaling.value("distance_au", 0.0),
+                                      scaling.value("electron_temperature_exponent", 0.0)));
+}
+
+std::string field_domain_exits_text(const nlohmann::ordered_json& field_description,
+                                    long long left_field_samples, long long samples) {
+  const auto outside = field_description.find("outside");
+  if (outside == field_description.end() || !outside->is_string())
+    return "";
+  if (outside->get<std::string>() == "zero") {
+    return "field.outside = \"zero\": a sample that crosses the grid's face feels no electric "
+           "force beyond it (a step in force at the face); such crossings are not detected or "
+           "counted. Use field.outside = \"error\" to end them with outcome left_field";
+  }
+  if (left_field_samples == 0)
+    return "";
+  return fmt::format(
+      "{} of {} samples left the field's domain and ended there (outcome left_field, "
+      "field.outside = \"error\"): the grid does not cover their motion",
+      left_field_samples, samples);
 }
 
 }  // namespace eglider

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fields/field_loader.h"
+#include "fields/synthetic/heliocentric_scaling.h"
 #include "fields/synthetic/synthetic_grid.h"
 #include "fields/synthetic/synthetic_registry.h"
 #include "host/base/errors.h"
@@ -63,9 +64,32 @@ PropagationSettings make_propagation_settings(const CampaignSettings& s) {
   const bool gridded =
       s.field.source == FieldSourceChoice::kFile || s.field.source == FieldSourceChoice::kSynthetic;
   ps.events = {s.body.radius_m, p.escape_distance_m, p.event_tolerance_s,
-               gridded && s.field.outside == OutsidePolicyChoice::kError};
+               gridded && s.field.outside == OutsidePolicyChoice::kError, s.spacecraft.radius_m};
   return ps;
 }
+
+namespace {
+
+// The campaign's synthetic model on `grid`; with plasma_scaling = "solar-wind" its parameters
+// are taken as the plasma at 1 AU and the model is generated again from them scaled to the
+// orbit's semi-major axis.
+FieldData generate_campaign_synthetic_field(const CampaignSettings& s, const GridGeometry& grid) {
+  const FieldSection& f = s.field;
+  auto model = make_synthetic_model(f.model, f.parameters, s.body.radius_m);
+  if (f.plasma_scaling == PlasmaScalingChoice::kNone)
+    return generate_synthetic_field(*model, grid);
+  const SolarWindScalingLaw law{f.electron_temperature_exponent};
+  const PlasmaScaling scaling = solar_wind_scaling(law, s.orbit.semi_major_axis_au);
+  const nlohmann::ordered_json at_1au = model->resolved_parameters();
+  model = make_synthetic_model(f.model, scale_model_parameters(f.model, at_1au, scaling),
+                               s.body.radius_m);
+  FieldData data = generate_synthetic_field(*model, grid);
+  data.metadata.plasma_scaling = describe_plasma_scaling(law, scaling);
+  data.metadata.plasma_scaling["parameters_1au"] = at_1au;
+  return data;
+}
+
+}  // namespace
 
 CampaignField make_campaign_field(const CampaignSettings& s) {
   const FieldSection& f = s.field;
@@ -83,11 +107,10 @@ CampaignField make_campaign_field(const CampaignSettings& s) {
   if (f.source == FieldSourceChoice::kFile) {
     data = std::make_shared<FieldData>(load_field_file(f.file, {f.symmetry, f.body_center_grid_m}));
   } else {
-    const auto model = make_synthetic_model(f.model, f.parameters, s.body.radius_m);
     const GridGeometry grid = f.grid == SyntheticGridChoice::kStudy
                                   ? study_grid()
                                   : full_domain_grid(f.grid_extent_m, f.grid_spacing_m);
-    data = std::make_shared<FieldData>(generate_synthetic_field(*model, grid));
+    data = std::make_shared<FieldData>(generate_campaign_synthetic_field(s, grid));
   }
   return {data->view(f.scale), data};
 }

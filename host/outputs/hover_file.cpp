@@ -22,15 +22,47 @@ constexpr const char* kHoverCondition =
     "(docs/analysis.md)";
 constexpr const char* kClassNames = "stable,gyroscopically_stable,unstable";
 
-const char* held_fixed(HoverSweepParameter parameter) {
-  return parameter == HoverSweepParameter::kRadius
-             ? "spacecraft mass, optical coefficients and charge (a point at the centre of "
-               "mass); the body, its orbit and the plasma field. Only the SRP area pi R^2 "
-               "changes: a_p ~ R^2 (the study's Table 3 sweep)"
-             : "the plasma field (E and phi unchanged: the study's assumption; how the solar "
-               "wind and the photoelectron sheath change with distance is not modelled), the "
-               "spacecraft and the body. The SRP flux scales as 1/d^2 and N follows Kepler's "
-               "third law from the campaign's N: N(d) = N (a/d)^(3/2) (the study's Table 4 sweep)";
+// The sweeps' plasma: held (the study's assumption) or regenerated at each swept distance.
+bool plasma_rescaled(const HoverReport& r) {
+  return r.settings.field.plasma_scaling == PlasmaScalingChoice::kSolarWind;
+}
+
+std::string held_fixed(HoverSweepParameter parameter, const HoverReport& r) {
+  if (parameter == HoverSweepParameter::kRadius) {
+    return "spacecraft mass, optical coefficients and charge (a point at the centre of mass); "
+           "the body, its orbit and the plasma field. Only the SRP area pi R^2 changes: a_p ~ "
+           "R^2 (the study's Table 3 sweep)";
+  }
+  const std::string orbit =
+      "The SRP flux scales as 1/d^2 and N follows Kepler's third law from the campaign's N: N(d) "
+      "= N (a/d)^(3/2) (the study's Table 4 sweep)";
+  if (!plasma_rescaled(r)) {
+    return "the plasma field (E and phi unchanged: the study's assumption; how the solar wind "
+           "and the photoelectron sheath change with distance is not modelled), the spacecraft "
+           "and the body. " +
+           orbit;
+  }
+  return fmt::format(
+      "the spacecraft and the body. The plasma field is NOT held: the synthetic model is "
+      "generated again at each distance from its parameters taken as the plasma at 1 AU and "
+      "scaled by solar-wind laws (plasma_scaling = \"solar-wind\": densities ~ d^-2, T_e ~ "
+      "d^-{}, T_pe constant; each curve's plasma_scaling lists the factors). {}",
+      r.settings.field.electron_temperature_exponent, orbit);
+}
+
+// The sweep's plasma choice, in every output.
+nlohmann::ordered_json plasma_scaling_json(const HoverReport& r) {
+  if (!plasma_rescaled(r)) {
+    return {{"law", "none"},
+            {"note",
+             "the plasma field is the campaign's at every swept distance (the study's "
+             "assumption)"}};
+  }
+  return {{"law", "solar-wind"},
+          {"electron_temperature_exponent", r.settings.field.electron_temperature_exponent},
+          {"note",
+           "the synthetic model is generated again at each swept distance; the "
+           "campaign's own curve uses the campaign's distance"}};
 }
 
 const char* sweep_unit(HoverSweepParameter parameter) {
@@ -66,6 +98,7 @@ nlohmann::ordered_json ranges_json(const std::vector<HoverRow>& rows) {
 }
 
 nlohmann::ordered_json sweep_json(const HoverSweepResult& sweep) {
+  const bool distance = sweep.parameter == HoverSweepParameter::kDistance;
   const char* name = hover_sweep_name(sweep.parameter);
   nlohmann::ordered_json curves = nlohmann::ordered_json::array();
   for (const HoverSweepCurve& curve : sweep.curves) {
@@ -77,11 +110,16 @@ nlohmann::ordered_json sweep_json(const HoverSweepResult& sweep) {
       row["qm_normalized"] = normalized ? nlohmann::ordered_json(*normalized) : nullptr;
       rows.push_back(row);
     }
-    curves.push_back({{name, curve.value},
-                      {"mean_motion_rad_s", curve.mean_motion_rad_s},
-                      {"srp_acceleration_m_s2", curve.srp_acceleration_m_s2},
-                      {"stable_ranges", ranges_json(curve.rows)},
-                      {"rows", rows}});
+    nlohmann::ordered_json entry{{name, curve.value},
+                                 {"mean_motion_rad_s", curve.mean_motion_rad_s},
+                                 {"srp_acceleration_m_s2", curve.srp_acceleration_m_s2}};
+    if (distance) {
+      entry["plasma_scaling"] =
+          curve.plasma_scaling.is_null() ? nlohmann::ordered_json("none") : curve.plasma_scaling;
+    }
+    entry["stable_ranges"] = ranges_json(curve.rows);
+    entry["rows"] = rows;
+    curves.push_back(entry);
   }
   return {{"campaign_value", sweep.campaign_value}, {"curves", curves}};
 }
@@ -126,8 +164,9 @@ nlohmann::ordered_json hover_json(const HoverReport& r) {
                    {"stable_ranges", "m"}};
   nlohmann::ordered_json fixed = nlohmann::ordered_json::object();
   for (const HoverSweepResult& sweep : r.sweeps)
-    fixed[hover_sweep_name(sweep.parameter)] = held_fixed(sweep.parameter);
+    fixed[hover_sweep_name(sweep.parameter)] = held_fixed(sweep.parameter, r);
   json["held_fixed"] = fixed;
+  json["plasma_scaling"] = plasma_scaling_json(r);
   json["range"] = {{"from", r.range.from_m}, {"to", r.range.to_m}, {"points", r.range.points}};
   json["stable_ranges"] = ranges_json(r.rows);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
@@ -169,7 +208,8 @@ void print_hover_tables(std::ostream& out, const HoverReport& r) {
       << fmt::format("model     N = {:.6g} rad/s, a_p = {:.6g} m/s^2, mu = {:.6g} m^3/s^2\n",
                      d.frame.orbit.mean_motion_rad_s, srp_at_body_m_s2(d), d.gravity.mu_m3_s2)
       << "hover     " << kHoverCondition << '\n'
-      << "U         " << kPotentialConvention << '\n';
+      << "U         " << kPotentialConvention << '\n'
+      << fmt::format("plasma    sweeps: {}\n", plasma_scaling_json(r)["note"].get<std::string>());
   print_ranges(out, r.rows);
   out << fmt::format("{:>10} {:>13} {:>12} {:>13} {:>8}  {:<22} {}\n", "x [m]", "Q/M [C/kg]",
                      "E_x [V/m]", "d2U/dx2 [s-2]", "1-D", "3-D class", "modes");
@@ -190,11 +230,20 @@ void print_hover_tables(std::ostream& out, const HoverReport& r) {
     const char* name = hover_sweep_name(sweep.parameter);
     out << fmt::format("\nsweep     {} (campaign: {} {}); held fixed: {}\n", name,
                        sweep.campaign_value, sweep_unit(sweep.parameter),
-                       held_fixed(sweep.parameter));
+                       held_fixed(sweep.parameter, r));
     for (const HoverSweepCurve& curve : sweep.curves) {
       out << fmt::format("\n{} = {} {}: N = {:.6g} rad/s, a_p = {:.6g} m/s^2\n", name, curve.value,
                          sweep_unit(sweep.parameter), curve.mean_motion_rad_s,
                          curve.srp_acceleration_m_s2);
+      if (!curve.plasma_scaling.is_null()) {
+        out << fmt::format(
+            "plasma    solar-wind from 1 AU: lambda_pe x {:.6g}, lambda_De x {:.6g}, T_e x {:.6g}, "
+            "sunlit potential {:+.4g} V\n",
+            curve.plasma_scaling.value("photoelectron_debye_length_factor", 0.0),
+            curve.plasma_scaling.value("solar_wind_debye_length_factor", 0.0),
+            curve.plasma_scaling.value("electron_temperature_factor", 0.0),
+            curve.plasma_scaling.value("sunlit_potential_shift_V", 0.0));
+      }
       print_ranges(out, curve.rows);
       out << fmt::format("{:>10} {:>13} {:>13} {:>8}  {}\n", "x [m]", "Q/M [C/kg]", "|Q/M|/|ref|",
                          "1-D", "3-D class");
@@ -272,10 +321,18 @@ void write_codes(hid_t group, const std::vector<hsize_t>& dims, const std::vecto
   h5::write_string_attribute(c, "missing", kMissingNote);
 }
 
-void write_sweep(hid_t hover, hid_t x_scale, const HoverSweepResult& sweep) {
+void write_sweep(hid_t hover, hid_t x_scale, const HoverSweepResult& sweep, const HoverReport& r) {
   const char* name = hover_sweep_name(sweep.parameter);
   h5::Handle group = h5::create_group(hover, std::string("sweep_") + name);
-  h5::write_string_attribute(group, "held_fixed", held_fixed(sweep.parameter));
+  h5::write_string_attribute(group, "held_fixed", held_fixed(sweep.parameter, r));
+  if (sweep.parameter == HoverSweepParameter::kDistance) {
+    h5::write_string_attribute(group, "plasma_scaling", plasma_scaling_json(r).dump());
+    nlohmann::ordered_json per_curve = nlohmann::ordered_json::array();
+    for (const HoverSweepCurve& curve : sweep.curves)
+      per_curve.push_back(curve.plasma_scaling.is_null() ? nlohmann::ordered_json("none")
+                                                         : curve.plasma_scaling);
+    h5::write_string_attribute(group, "plasma_scaling_per_value", per_curve.dump());
+  }
   h5::write_double_attribute(group, "campaign_value", sweep.campaign_value);
   h5::write_string_attribute(group, "campaign_value_units", sweep_unit(sweep.parameter));
 
@@ -324,6 +381,7 @@ void write_file(const std::string& path, const HoverReport& r) {
   h5::write_string_attribute(file, "field", field_json.dump());
   h5::write_string_attribute(file, "potential_convention", kPotentialConvention);
   h5::write_string_attribute(file, "frame", "RIC");
+  h5::write_string_attribute(file, "plasma_scaling", plasma_scaling_json(r).dump());
 
   h5::Handle campaign = h5::create_group(file, "campaign");
   h5::write_string_attribute(campaign, "resolved_json", campaign_to_json(r.settings).dump(2));
@@ -356,7 +414,7 @@ void write_file(const std::string& path, const HoverReport& r) {
     h5::attach_dimension_scale(d, x_scale, "x_m", 0);
   }
   for (const HoverSweepResult& sweep : r.sweeps)
-    write_sweep(hover, x_scale, sweep);
+    write_sweep(hover, x_scale, sweep, r);
 }
 
 }  // namespace

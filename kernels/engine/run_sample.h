@@ -31,13 +31,26 @@ struct SampleSetup {
   DynamicsModel model;
   TranslationalState initial;
   double field_scale;
+  double spacecraft_radius_m;  // the sample's (dispersed) radius: SRP area and impact sphere
 };
+
+// The campaign's propagation settings with the sample's own impact sphere: a dispersed radius
+// moves the impact as well as the SRP area.
+EGLIDER_HD PropagationSettings sample_propagation(const EngineSettings& s,
+                                                  double spacecraft_radius_m) {
+  PropagationSettings ps = s.propagation;
+  ps.events.spacecraft_radius_m = spacecraft_radius_m;
+  return ps;
+}
 
 EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDraws& draws) {
   using T = DispersionTargetId;
   const SampleParameters p{draws};
   const NominalParameters& n = s.nominal;
-  SampleSetup setup{s.nominal_model, {}, p.scalar(T::kFieldScale, n.field_scale)};
+  SampleSetup setup{s.nominal_model,
+                    {},
+                    p.scalar(T::kFieldScale, n.field_scale),
+                    p.scalar(T::kRadius, n.radius_m)};
   DynamicsModel& model = setup.model;
 
   const double mass_kg = p.scalar(T::kMass, n.mass_kg);
@@ -53,10 +66,9 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
   double c_spec = p.scalar(T::kCSpec, n.c_spec);
   double c_diff = p.scalar(T::kCDiff, n.c_diff);
   normalize_optical(draws.dispersed_mask, &c_abs, &c_spec, &c_diff);
-  const double radius_m = p.scalar(T::kRadius, n.radius_m);
   model.srp.acceleration_1au_m_s2 =
-      s.srp_enabled ? cannonball_acceleration_1au_m_s2(s.flux_1au_W_m2, radius_m, mass_kg,
-                                                       {c_abs, c_spec, c_diff})
+      s.srp_enabled ? cannonball_acceleration_1au_m_s2(s.flux_1au_W_m2, setup.spacecraft_radius_m,
+                                                       mass_kg, {c_abs, c_spec, c_diff})
                     : 0.0;
 
   HeliocentricOrbit& orbit = model.frame.orbit;
@@ -87,11 +99,12 @@ EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Fiel
   const SampleSetup setup = make_sample_setup(s, draws);
   const TranslationalRhs<Field> rhs{setup.model, scaled(field, setup.field_scale)};
   HoldTracker hold{s.hold, s.propagation.events.body_radius_m};
+  const PropagationSettings ps = sample_propagation(s, setup.spacecraft_radius_m);
   if constexpr (Integrator == IntegratorKind::kRk4) {
-    const auto run = propagate_rk4(rhs, s.propagation, setup.initial, hold);
+    const auto run = propagate_rk4(rhs, ps, setup.initial, hold);
     return classify_sample(run, hold, s.propagation.duration_s);
   } else {
-    const auto run = propagate_dopri5(rhs, s.propagation, setup.initial, hold);
+    const auto run = propagate_dopri5(rhs, ps, setup.initial, hold);
     return classify_sample(run, hold, s.propagation.duration_s);
   }
 }
@@ -106,15 +119,19 @@ struct Dopri5Sample {
   Rhs rhs;
   HoldTracker hold;
   Dopri5Propagation<Rhs, kTranslationalStateSize> run;
+  double spacecraft_radius_m;
 
   EGLIDER_HD void begin(const EngineSettings& s, const Field& field, const SampleDraws& draws) {
     const SampleSetup setup = make_sample_setup(s, draws);
     rhs = Rhs{setup.model, scaled(field, setup.field_scale)};
     hold = HoldTracker{s.hold, s.propagation.events.body_radius_m};
-    run.start(rhs, s.propagation, setup.initial, hold);
+    spacecraft_radius_m = setup.spacecraft_radius_m;
+    run.start(rhs, sample_propagation(s, spacecraft_radius_m), setup.initial, hold);
   }
   EGLIDER_HD bool done() const { return run.done(); }
-  EGLIDER_HD void step(const EngineSettings& s) { run.step(rhs, s.propagation, hold); }
+  EGLIDER_HD void step(const EngineSettings& s) {
+    run.step(rhs, sample_propagation(s, spacecraft_radius_m), hold);
+  }
   EGLIDER_HD SampleResult result(const EngineSettings& s) const {
     return classify_sample(run.result(), hold, s.propagation.duration_s);
   }

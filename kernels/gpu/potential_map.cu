@@ -9,7 +9,7 @@ namespace eglider {
 namespace {
 
 template <class Field>
-__global__ void potential_map_kernel(DynamicsModel model, Field field, double body_radius_m,
+__global__ void potential_map_kernel(DynamicsModel model, Field field, double impact_radius_m,
                                      MapPlaneAxes plane, const double* __restrict__ axis0_m,
                                      const double* __restrict__ axis1_m, int columns, int rows,
                                      double* potential, unsigned char* flags) {
@@ -17,7 +17,7 @@ __global__ void potential_map_kernel(DynamicsModel model, Field field, double bo
   const int j = blockIdx.y * blockDim.y + threadIdx.y;
   if (i >= columns || j >= rows)
     return;
-  const MapPixel pixel = potential_map_pixel(model, field, body_radius_m,
+  const MapPixel pixel = potential_map_pixel(model, field, impact_radius_m,
                                              plane_point_m(plane, axis0_m[i], axis1_m[j]));
   const long long index = static_cast<long long>(j) * columns + i;
   potential[index] = pixel.potential_m2_s2;
@@ -49,7 +49,7 @@ class EventPair {
 };
 
 template <class Field>
-GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double body_radius_m,
+GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double impact_radius_m,
                        const MapPlaneAxes& plane, const std::vector<double>& axis0_m,
                        const std::vector<double>& axis1_m) {
   const int columns = static_cast<int>(axis0_m.size());
@@ -66,7 +66,7 @@ GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double bo
   const dim3 grid((columns + block.x - 1) / block.x, (rows + block.y - 1) / block.y);
   const EventPair events;
   EGLIDER_CUDA_CHECK(cudaEventRecord(events.start()));
-  potential_map_kernel<<<grid, block>>>(model, field, body_radius_m, plane, d_axis0.get(),
+  potential_map_kernel<<<grid, block>>>(model, field, impact_radius_m, plane, d_axis0.get(),
                                         d_axis1.get(), columns, rows, d_potential.get(),
                                         d_flags.get());
   EGLIDER_CUDA_CHECK(cudaGetLastError());
@@ -83,21 +83,21 @@ GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double bo
 }  // namespace
 
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const NoField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m) {
-  return launch(model, field, body_radius_m, plane, axis0_m, axis1_m);
+  return launch(model, field, impact_radius_m, plane, axis0_m, axis1_m);
 }
 
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m) {
-  return launch(model, field, body_radius_m, plane, axis0_m, axis1_m);
+  return launch(model, field, impact_radius_m, plane, axis0_m, axis1_m);
 }
 
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m) {
   const GridGeometry& g = field.geometry;
@@ -107,7 +107,7 @@ GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& f
       cudaMemcpy(d_nodes.get(), field.nodes, values * sizeof(double), cudaMemcpyHostToDevice));
   GridField device_field = field;
   device_field.nodes = d_nodes.get();
-  return launch(model, device_field, body_radius_m, plane, axis0_m, axis1_m);
+  return launch(model, device_field, impact_radius_m, plane, axis0_m, axis1_m);
 }
 
 }  // namespace eglider

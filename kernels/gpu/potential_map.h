@@ -40,8 +40,8 @@ struct MapPixel {
 
 template <class Field>
 EGLIDER_HD MapPixel potential_map_pixel(const DynamicsModel& model, const Field& field,
-                                        double body_radius_m, Vec3 r) {
-  if (norm(r) < body_radius_m)
+                                        double impact_radius_m, Vec3 r) {
+  if (norm(r) < impact_radius_m)
     return {std::numeric_limits<double>::quiet_NaN(), kMapPixelInsideBody};
   const unsigned char flag = field.sample(r).inside_domain ? kMapPixelOk : kMapPixelOutsideField;
   return {effective_potential_m2_s2(model, field, r), flag};
@@ -55,17 +55,17 @@ struct GpuPotentialMap {
 
 // U over the grid axis0_m x axis1_m of `plane`, one thread per pixel. Throws CudaError.
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const NoField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);
 // The field's FP64 nodes (host memory) are copied to device global memory and read by the same
 // GridField sampler as the CPU: no texture, no float rounding.
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);
 

@@ -1,5 +1,6 @@
 #pragma once
-// Terminal events: impact (|r| <= body radius), escape (|r| >= escape distance), leaving the
+// Terminal events: impact (the spacecraft's surface reaches the body: |r| <= body radius +
+// spacecraft radius), escape (|r| >= escape distance), leaving the
 // field's domain (when its outside policy is "error") and a non-finite state. A crossing is
 // detected at step ends and located on the step's dense output.
 #include <cmath>
@@ -22,11 +23,14 @@ struct EventSettings {
   double escape_distance_m;
   double time_tolerance_s;
   bool field_boundary_terminal;  // outside = "error": leaving the field's domain ends the run
+  // The spacecraft is a sphere about its centre of mass (the state's position): it touches the
+  // body when the centre is this far above the surface. 0 makes the impact a centre crossing.
+  double spacecraft_radius_m;
 };
 
 // Signed distances that turn non-positive at an event.
 EGLIDER_HD double impact_function_m(const EventSettings& ev, Vec3 r) {
-  return norm(r) - ev.body_radius_m;
+  return norm(r) - (ev.body_radius_m + ev.spacecraft_radius_m);
 }
 EGLIDER_HD double escape_function_m(const EventSettings& ev, Vec3 r) {
   return ev.escape_distance_m - norm(r);

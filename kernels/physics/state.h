@@ -1,7 +1,8 @@
 #pragma once
-// Integration state as a fixed-length vector of doubles. The translational state is the first six
-// entries (position m, velocity m/s, RIC); a 6-DOF state appends the attitude quaternion and body
-// rates, so integrators and event logic written against StateVector<N> serve both.
+// Integration state as a fixed-length vector of doubles. The one state that exists is the 3-DOF
+// translational state, six entries (position m, velocity m/s, RIC); the integrators and events
+// are written against StateVector<N> so that a longer state (a 6-DOF rigid body with attitude
+// and rates, future work) would not need them rewritten.
 #include <cmath>
 
 #include "kernels/physics/hd.h"

@@ -36,6 +36,9 @@ AnalysisModel model_of(const std::string& srp, const testing::TomlKeys& field,
 
 const double kMu = 0.0017;
 const double kRadius = 14.0;
+// The fixture's spacecraft radius: pixels within kRadius + kSpacecraftRadius are masked, where
+// the spacecraft would touch the body (the propagators' impact sphere).
+const double kSpacecraftRadius = 0.065;
 const double kN = 2.0 * constants::kPi / (365.25 * constants::kSecondsPerDay);
 // Cannonball SRP at 1 AU (study eq. 25): (Phi / c) pi R^2 (C_ps + 13/9 C_pd + C_pa) / M, along +x.
 const double kSrp = 1361.0 / constants::kSpeedOfLight_m_s * constants::kPi * 0.065 * 0.065 *
@@ -96,8 +99,8 @@ TEST_CASE("U of a uniform field equals the closed form of eq. 37 at every pixel"
 
 TEST_CASE("Pixels inside the body are NaN and flagged, and only those", "[zvc]") {
   const AnalysisModel model = model_of("cannonball", {{"source", "none"}});
-  // 2 m lattice over +-20 m: (0, 0), (-12, 6) (r = 13.4) inside; (14, 0) on the sphere is outside
-  // (r < R is the test); (10, 10) (r = 14.1) outside.
+  // 2 m lattice over +-20 m: (0, 0), (-12, 6) (r = 13.4) inside; (14, 0) on the body's sphere is
+  // inside the impact sphere of radius 14.065 m; (10, 10) (r = 14.14) outside.
   const ZeroVelocityMap map = compute_zero_velocity_map(
       model, 0.0, cpu_settings(MapPlane::kXY, 0.0, {-20, 20, -20, 20}, 21, 21));
   int inside = 0;
@@ -105,13 +108,15 @@ TEST_CASE("Pixels inside the body are NaN and flagged, and only those", "[zvc]")
     for (int i = 0; i < map.columns(); ++i) {
       const Vec3 r = pixel_position(map, i, j);
       const size_t k = static_cast<size_t>(j) * map.columns() + i;
-      const bool in_body = dot(r, r) < kRadius * kRadius;
+      const double impact = kRadius + kSpacecraftRadius;
+      const bool in_body = dot(r, r) < impact * impact;
       CHECK(std::isnan(map.potential_m2_s2[k]) == in_body);
       CHECK(map.flags[k] == (in_body ? kMapPixelInsideBody : kMapPixelOk));
       inside += in_body;
     }
-  // Lattice points (2a, 2b) with a^2 + b^2 < 49: 145 of them (Gauss circle count for r^2 < 49).
-  CHECK(inside == 145);
+  // Lattice points (2a, 2b) with 4 (a^2 + b^2) < 14.065^2, i.e. a^2 + b^2 <= 49: the 145 of the
+  // Gauss circle count for a^2 + b^2 < 49, plus the 4 points (+-7, 0), (0, +-7) on it.
+  CHECK(inside == 149);
   CHECK(std::isfinite(map.min_potential_m2_s2));
   CHECK(map.min_potential_m2_s2 < map.max_potential_m2_s2);
 }

@@ -183,8 +183,8 @@ TEST_CASE("out-of-range values", "[campaign]") {
 TEST_CASE("initial position inside the body or beyond the escape distance", "[campaign]") {
   check_errors({
       {with_line(11, "position = [10, 0, 0]"),
-       "bad.toml:11: initial.position: must lie outside the body: |position| = 10 m is not > "
-       "body.radius = 14 m (got [10, 0, 0])"},
+       "bad.toml:11: initial.position: must keep the spacecraft clear of the body: |position| = "
+       "10 m is not > body.radius + spacecraft.radius = 14.065 m (got [10, 0, 0])"},
       {with_line(11, "position = [0, 20000, 0]"),
        "bad.toml:11: initial.position: must lie inside the escape sphere: |position| = 20000 m is "
        "not < propagation.escape_distance = 10000 m (got [0, 20000, 0])"},

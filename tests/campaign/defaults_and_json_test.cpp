@@ -40,7 +40,9 @@ TEST_CASE("defaults fill every key the file leaves out", "[campaign]") {
   CHECK(s.sun.shadow == ShadowChoice::kNone);
   CHECK(s.field.source == FieldSourceChoice::kNone);
   CHECK(s.field.uniform_V_m == std::array<double, 3>{0.0, 0.0, 0.0});
-  CHECK(s.field.outside == OutsidePolicyChoice::kZero);
+  // Leaving a grid ends the trajectory unless zero field is asked for (docs/campaign-format.md).
+  CHECK(s.field.outside == OutsidePolicyChoice::kError);
+  CHECK(s.field.plasma_scaling == PlasmaScalingChoice::kNone);
   CHECK(s.initial.velocity_m_s == std::array<double, 3>{0.0, 0.0, 0.0});
   CHECK(s.propagation.integrator == IntegratorChoice::kDopri5);
   CHECK(s.propagation.step_s == 10.0);
@@ -159,7 +161,7 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
   CHECK(json["spacecraft"]["c_spec"] == 0.43);
   CHECK(json["sun"]["flux_1au"] == 1361.0);
   CHECK(json["sun"]["shadow"] == "none");
-  CHECK(json["field"] == nlohmann::json{{"source", "none"}, {"outside", "zero"}, {"scale", 1.0}});
+  CHECK(json["field"] == nlohmann::json{{"source", "none"}, {"outside", "error"}, {"scale", 1.0}});
   CHECK(json["initial"]["position"] == std::vector<double>{177.453, 0.0, 0.0});
   CHECK(json["propagation"]["integrator"] == "dopri5");
   CHECK(json["propagation"]["duration"] == 86400.0);
@@ -185,7 +187,7 @@ TEST_CASE("campaign_to_json writes field keys and vector list values as in the f
   const nlohmann::json json = campaign_to_json(parse_campaign_toml(text, "x.toml"));
   CHECK(json["orbit"]["period_days"].is_null());
   CHECK(json["field"] == nlohmann::json{{"source", "uniform"},
-                                        {"outside", "zero"},
+                                        {"outside", "error"},
                                         {"scale", 1.0},
                                         {"uniform", {0.1, 0.0, 0.0}}});
   CHECK(json["dispersion"][0]["values"] == nlohmann::json{{0.0, 0.0, 0.0}, {1e-3, 0.0, 0.0}});

@@ -36,6 +36,26 @@ eglider_cli_case(unknown_key CODE 2 ARGS propagate ${EGLIDER_CLI_DATA}/unknown_k
                  NO_FILE ${EGLIDER_CLI_OUT}/unknown_key.csv)
 eglider_cli_case(negative_mass CODE 2 ARGS propagate ${EGLIDER_CLI_DATA}/negative_mass.toml
                  STDERR "negative_mass.toml:6: spacecraft.mass: .*> 0")
+# A key that would change nothing is refused with its file, line and name, not ignored.
+eglider_cli_case(cw_true_anomaly CODE 2 ARGS validate ${EGLIDER_CLI_DATA}/cw_true_anomaly.toml
+                 STDERR "cw_true_anomaly.toml:9: orbit.true_anomaly0_deg: has no effect with orbit.model = \"cw\"")
+eglider_cli_case(cw_true_anomaly_dispersion CODE 2
+                 ARGS run ${EGLIDER_CLI_DATA}/cw_true_anomaly_dispersion.toml --samples 2 --no-report
+                      --out ${EGLIDER_CLI_OUT}/cw_anomaly.h5
+                 STDERR "cw_true_anomaly_dispersion.toml:2[0-9]: dispersion\\[1\\].target: orbit.true_anomaly0_deg has no effect"
+                 NO_FILE ${EGLIDER_CLI_OUT}/cw_anomaly.h5)
+# Samples that reach a grid's face: ended and counted under outside = "error" (one warning on
+# stderr, the count in --json), neither under "zero", which says so.
+eglider_cli_case(run_left_field_counted CODE 0
+                 ARGS run ${EGLIDER_CLI_DATA}/leaves_field_error.toml --backend cpu --json --no-report
+                      --out ${EGLIDER_CLI_OUT}/left_field.h5
+                 STDERR "eglider: warning: 3 of 3 samples left the field's domain and ended there"
+                 STDOUT "\"left_field\": 3.*\"samples_left_field_domain\": 3,")
+eglider_cli_case(run_left_field_zero_policy CODE 0
+                 ARGS run ${EGLIDER_CLI_DATA}/leaves_field_zero.toml --backend cpu --json --no-report
+                      --out ${EGLIDER_CLI_OUT}/left_field_zero.h5
+                 STDERR "eglider: warning: field.outside = \"zero\": .*not detected or counted"
+                 STDOUT "\"samples_left_field_domain\": null,")
 eglider_cli_case(syntax_error CODE 2 ARGS validate ${EGLIDER_CLI_DATA}/syntax_error.toml
                  STDERR "syntax_error.toml:3:[0-9]+: TOML syntax error")
 eglider_cli_case(inside_body CODE 2 ARGS propagate ${EGLIDER_CLI_DATA}/inside_body.toml
@@ -51,10 +71,12 @@ eglider_cli_case(propagate_csv CODE 0
                  ARGS propagate ${EGLIDER_CLI_DATA}/minimal.toml --csv ${EGLIDER_CLI_OUT}/min.csv
                       --every 10
                  STDOUT "outcome +completed" FILE ${EGLIDER_CLI_OUT}/min.csv)
-# Radial free fall from 50 m onto mu = 0.0017, R = 14 m: t = sqrt(r0^3/(2 mu)) (sqrt(u(1-u)) +
-# acos(sqrt(u))), u = R/r0, gives 8865.868 s (computed independently with python3).
+# Radial free fall from 50 m onto mu = 0.0017, R = 14 m, spacecraft radius 0.065 m: the surfaces
+# touch at |r| = R + R_sc, so t = sqrt(r0^3/(2 mu)) (sqrt(u(1-u)) + acos(sqrt(u))) with
+# u = (R + R_sc)/r0 gives 8860.944 s (the centre would reach 14 m at 8865.868 s; both computed
+# independently with python3).
 eglider_cli_case(impact_event_json CODE 0 ARGS propagate ${EGLIDER_CLI_DATA}/impact.toml --json
-                 STDOUT "\"kind\": \"impact\",[^}]*\"t\": 8865\\.86[0-9]")
+                 STDOUT "\"kind\": \"impact\",[^}]*\"t\": 8860\\.94[0-9]")
 eglider_cli_case(every_not_a_number CODE 2
                  ARGS propagate campaigns/reference.toml --csv ${EGLIDER_CLI_OUT}/nan.csv --every abc
                  STDERR "--every: must be a whole number >= 1" NO_FILE ${EGLIDER_CLI_OUT}/nan.csv)

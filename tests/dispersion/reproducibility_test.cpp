@@ -42,6 +42,8 @@ DispersionPlan plan_for(const Tables& dispersions, unsigned long long seed = 31,
                         long long samples = 5000) {
   const std::string text = testing::CampaignToml::minimal()
                                .set("campaign", {{"samples", 5000}, {"seed", 31}})
+                               // Under CW a true-anomaly dispersion is refused.
+                               .set("orbit", "model", "full")
                                .set("spacecraft", "charge_to_mass", -1e-5)
                                .set("propagation", "duration", 3600)
                                .blank_line_between_tables()

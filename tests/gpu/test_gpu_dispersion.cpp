@@ -18,6 +18,8 @@ namespace {
 std::string campaign_toml() {
   return testing::CampaignToml::minimal()
       .set("campaign", {{"samples", 100000}, {"seed", 20240611}})
+      // The full model: under CW a true-anomaly dispersion is refused (it would change nothing).
+      .set("orbit", "model", "full")
       .set("spacecraft", "charge_to_mass", -1e-5)
       .set("propagation", "duration", 3600)
       .add_dispersion("initial.position", "normal",

@@ -30,6 +30,7 @@ enum class Law {
   kElectronPotential,    // ~ T_e
   kMachConeAngle,        // sin(alpha) = c_s / V
   kWakeLength,           // ~ V / c_s
+  kElectronField,        // ~ T_e / lambda_De
   kUnchanged,            // shapes, resolutions, photoelectron-set potentials (T_pe constant)
 };
 
@@ -38,7 +39,8 @@ struct ParameterLaw {
   Law law;
 };
 
-// Every parameter of the synthetic models that have a plasma (debye-sphere, pic-like).
+// Every parameter of the synthetic models that have a plasma (debye-sphere, pic-like,
+// study-calibrated).
 constexpr ParameterLaw kParameterLaws[] = {
     {"photoelectron_debye_length_m", Law::kPhotoelectronLength},
     {"sheath_minimum_height_m", Law::kPhotoelectronLength},
@@ -55,6 +57,23 @@ constexpr ParameterLaw kParameterLaws[] = {
     {"wake_length_m", Law::kWakeLength},
     // The sheath's minimum is set by the photoelectrons (T_pe constant).
     {"sheath_minimum_potential_V", Law::kUnchanged},
+    // study-calibrated's fitted terms have no derivation of their own (docs/synthetic-fields.md);
+    // each follows the plasma scale of the structure it stands for
+    // (docs/heliocentric-scaling.md): the upstream field an electron presheath (T_e over
+    // lambda_De, over a few lambda_De), the sunlit double layer the photoelectron cloud's edge
+    // (T_pe, lambda_pe), the ion-focusing hump the reversal of the screened night-side field
+    // (T_e, at and over fixed multiples of lambda_De: with the wake's V / c_s instead it could
+    // not reverse the wider screened field beyond about 2 AU).
+    {"extended_field_V_m", Law::kElectronField},
+    {"extended_field_radius_m", Law::kSolarWindLength},
+    {"extended_field_falloff_m", Law::kSolarWindLength},
+    {"double_layer_step_V", Law::kUnchanged},
+    {"double_layer_height_m", Law::kPhotoelectronLength},
+    {"double_layer_thickness_m", Law::kPhotoelectronLength},
+    {"ion_focus_potential_V", Law::kElectronPotential},
+    {"ion_focus_length_m", Law::kSolarWindLength},
+    {"ion_focus_radius_m", Law::kUnchanged},
+    {"dark_field_reversal_x_m", Law::kSolarWindLength},
     {"terminator_width_mu", Law::kUnchanged},
     {"sheath_terminator_blend_mu", Law::kUnchanged},
     {"l_max", Law::kUnchanged},
@@ -91,6 +110,8 @@ double scaled_value(Law law, double value, const PlasmaScaling& s) {
     }
     case Law::kWakeLength:
       return value / s.ion_sound_speed_factor;
+    case Law::kElectronField:
+      return value * s.electron_temperature_factor / s.solar_wind_debye_length_factor;
     case Law::kUnchanged:
     default:
       return value;

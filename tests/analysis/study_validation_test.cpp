@@ -259,9 +259,12 @@ TEST_CASE("Study: below the sheath the hover charge is positive, up to values li
   }
   CHECK(checked >= 2);
   const auto qm_at = [](double x) {
-    return hover_curve(default_model(), {x, x + 1e-3, 2})[0].hover->charge_to_mass_C_kg;
+    const std::vector<HoverRow> rows = hover_curve(default_model(), {x, x + 1e-3, 2});
+    REQUIRE(rows[0].hover);
+    return rows[0].hover->charge_to_mass_C_kg;
   };
-  CHECK(qm_at(-kBodyRadius - 0.05) < 2.4e-4);
+  // 0.1 m up: just clear of the impact sphere (body radius plus the spacecraft's 0.065 m).
+  CHECK(qm_at(-kBodyRadius - 0.1) < 2.4e-4);
   CHECK(qm_at(zero + 0.1) < 2.4e-3);
   CHECK(qm_at(zero + 1e-4) > 2.4e-3);
 }

@@ -166,7 +166,8 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
                                         {"outside", "zero"},
                                         {"scale", 1.0},
                                         {"parameters", nlohmann::json::object()},
-                                        {"grid", "study"}});
+                                        {"grid", "study"},
+                                        {"plasma_scaling", "none"}});
   CHECK(json["initial"]["position"] == std::vector<double>{177.453, 0.0, 0.0});
   CHECK(json["propagation"]["integrator"] == "dopri5");
   CHECK(json["propagation"]["duration"] == 86400.0);

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "fields/synthetic/heliocentric_scaling.h"
+#include "fields/synthetic/synthetic_registry.h"
 #include "host/base/errors.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
@@ -96,6 +97,41 @@ TEST_CASE("A parameter without a scaling law is refused", "[fields][scaling]") {
   // J_e / J_i = 1.62 at 1 AU falls as d^-0.25: below 1 beyond 6.9 AU.
   CHECK_NOTHROW(solar_wind_scaling({0.5}, 6.5));
   CHECK_THROWS_AS(solar_wind_scaling({0.5}, 7.5), InputError);
+}
+
+TEST_CASE("The study-calibrated field scales by the laws of the structures its terms stand for",
+          "[fields][scaling]") {
+  const double d = 2.0, a_e = 0.5;
+  const PlasmaScaling s = solar_wind_scaling({a_e}, d);
+  const auto model_1au = make_synthetic_model("study-calibrated", nlohmann::json::object(), 14.0);
+  const nlohmann::ordered_json at_1au = model_1au->resolved_parameters();
+  const nlohmann::ordered_json at_2au = scale_model_parameters("study-calibrated", at_1au, s);
+  const double te = std::pow(d, -a_e);
+  const double lambda_de = debye(5.6e6 / (d * d), 15.0 * te) / debye(5.6e6, 15.0);
+  const auto ratio = [&](const char* key) {
+    return at_2au[key].get<double>() / at_1au[key].get<double>();
+  };
+  CHECK(ratio("extended_field_V_m") == Approx(te / lambda_de).epsilon(1e-12));
+  CHECK(ratio("extended_field_radius_m") == Approx(lambda_de).epsilon(1e-12));
+  CHECK(ratio("double_layer_height_m") == Approx(d).epsilon(1e-12));
+  CHECK(ratio("double_layer_step_V") == 1.0);
+  CHECK(ratio("ion_focus_potential_V") == Approx(te).epsilon(1e-12));
+  CHECK(ratio("dark_field_reversal_x_m") == Approx(lambda_de).epsilon(1e-12));
+  CHECK(ratio("ion_focus_length_m") == Approx(lambda_de).epsilon(1e-12));
+  CHECK(ratio("ion_focus_radius_m") == 1.0);
+  // At every distance of the study's Table 4 the scaled parameters still make a model, and its
+  // surface anchors are the scaled ones.
+  for (double distance_au : {0.4, 1.5, 2.2, 2.75, 3.3}) {
+    INFO("d = " << distance_au << " AU");
+    const nlohmann::ordered_json p =
+        scale_model_parameters("study-calibrated", at_1au, solar_wind_scaling({a_e}, distance_au));
+    const auto model = make_synthetic_model("study-calibrated", p, 14.0);
+    CHECK(model->evaluate({14.0, 0.0, 0.0}).potential_V ==
+          Approx(-43.0 * std::pow(distance_au, -a_e)).epsilon(1e-9));
+    CHECK(model->evaluate({-14.0, 0.0, 0.0}).potential_V ==
+          Approx(9.0 + balance_potential_V(distance_au, a_e) - balance_potential_V(1.0, a_e))
+              .epsilon(1e-9));
+  }
 }
 
 std::string debye_campaign(const std::string& scaling_lines, double distance_au) {

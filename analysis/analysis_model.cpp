@@ -55,10 +55,10 @@ PotentialPoint evaluate_potential(const AnalysisModel& model, double charge_to_m
 }
 
 std::array<double, 6> default_analysis_region_m(const AnalysisModel& model) {
-  const auto* grid = std::get_if<GridField>(&model.field.sampler);
+  const GridGeometry* grid = sampler_grid(model.field.sampler);
   if (!grid)
     return {-300.0, 300.0, -300.0, 300.0, -300.0, 300.0};
-  const GridGeometry& g = grid->geometry;
+  const GridGeometry& g = *grid;
   const Vec3 low = g.grid_origin_m - g.body_center_grid_m;
   const double h[3] = {g.spacing_m.x, g.spacing_m.y, g.spacing_m.z};
   const double lo[3] = {low.x, low.y, low.z};

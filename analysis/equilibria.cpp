@@ -36,6 +36,9 @@ MirrorSymmetry mirror_symmetry(const UniformField& f) {
 MirrorSymmetry mirror_symmetry(const GridField& f) {
   return {mirrors_y(f.geometry.symmetry), mirrors_z(f.geometry.symmetry)};
 }
+MirrorSymmetry mirror_symmetry(const TricubicGridField& f) {
+  return {mirrors_y(f.geometry.symmetry), mirrors_z(f.geometry.symmetry)};
+}
 
 template <class Field>
 class Search {

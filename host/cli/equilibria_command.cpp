@@ -16,6 +16,7 @@
 #include "host/cli/option_values.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
+#include "host/model/field_interpolation.h"
 #include "host/outputs/equilibria_file.h"
 
 namespace eglider {
@@ -105,12 +106,14 @@ void add_equilibria_command(CLI::App& app, EquilibriaOptions& o) {
                   "300 m around the body without a gridded field)");
   cmd->add_option("--out", o.out, "Also write the equilibria to an HDF5 file (.h5)");
   cmd->add_flag("--json", o.json, "Print one JSON document");
+  add_interpolation_option(cmd, &o.interpolation);
 }
 
 int run_equilibria_command(const EquilibriaOptions& o) {
   const std::vector<double> qm = charge_to_mass_values(o);
   const std::optional<std::array<double, 6>> region = region_option(o);
-  const CampaignSettings settings = load_campaign_file(o.campaign_path);
+  const CampaignSettings settings = with_analysis_interpolation(
+      load_campaign_file(o.campaign_path), interpolation_option(o.interpolation));
   if (!o.out.empty())
     check_hdf5_output("--out", o.out, settings);
   EquilibriaReport report{settings, make_analysis_model(settings), {}, qm, {}};

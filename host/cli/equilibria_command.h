@@ -12,6 +12,7 @@ struct EquilibriaOptions {
   std::string region;   // --region X0,X1,Y0,Y1,Z0,Z1 in RIC metres
   std::string out;      // --out FILE.h5
   bool json = false;
+  std::string interpolation;  // --interpolation; empty: the analyses' default
 };
 
 // `eglider equilibria`: every grad U = 0 point of a campaign's model in a box, classified

@@ -13,6 +13,7 @@
 #include "host/cli/cli.h"
 #include "host/cli/option_values.h"
 #include "host/model/campaign_loader.h"
+#include "host/model/field_interpolation.h"
 #include "host/outputs/hover_file.h"
 
 namespace eglider {
@@ -99,6 +100,7 @@ void add_hover_command(CLI::App& app, HoverOptions& o) {
                   "radius=R1,R2,... (m) or distance_au=D1,D2,... (AU); repeatable");
   cmd->add_flag("--json", o.json, "Print one JSON object");
   cmd->add_option("--out", o.out, "Also write the curves to this HDF5 file");
+  add_interpolation_option(cmd, &o.interpolation);
 }
 
 int run_hover_command(const HoverOptions& o) {
@@ -112,7 +114,8 @@ int run_hover_command(const HoverOptions& o) {
     }
   }
   require_curves_memory(o.points, requests);
-  const CampaignSettings settings = load_campaign_file(o.campaign_path);
+  const CampaignSettings settings = with_analysis_interpolation(
+      load_campaign_file(o.campaign_path), interpolation_option(o.interpolation));
   if (!o.out.empty())
     check_hdf5_output("--out", o.out, settings);
   HoverReport report{settings, make_analysis_model(settings), {}, {}, {}};

@@ -14,6 +14,7 @@ struct HoverOptions {
   int points = 241;
   std::vector<std::string> sweeps;  // "radius=R1,R2,..." or "distance_au=D1,D2,..."
   bool json = false;
+  std::string interpolation;  // --interpolation; empty: the analyses' default
   std::string out;
 };
 

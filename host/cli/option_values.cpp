@@ -68,6 +68,20 @@ void check_hdf5_output(const std::string& option, const std::string& path,
   require_hdf5_extension(option, path);
 }
 
+void add_interpolation_option(CLI::App* command, std::string* value) {
+  command
+      ->add_option("--interpolation", *value,
+                   "Gridded field sampling: tricubic-phi (the analyses' default: E = -grad phi "
+                   "of one interpolant) or trilinear-e (E and phi interpolated separately)")
+      ->check(CLI::IsMember(choice_list_strings(kFieldInterpolationChoices)));
+}
+
+std::optional<FieldInterpolationChoice> interpolation_option(const std::string& name) {
+  if (name.empty())
+    return std::nullopt;
+  return find_choice(kFieldInterpolationChoices, name);
+}
+
 BackendChoice backend_option(const std::string& name, BackendChoice campaign_choice) {
   return find_choice(kBackendChoices, name).value_or(campaign_choice);
 }

@@ -29,6 +29,11 @@ std::vector<std::string> split_list(const std::string& text);
 void check_hdf5_output(const std::string& option, const std::string& path,
                        const CampaignSettings& settings);
 
+// --interpolation on the analysis commands: trilinear-e or tricubic-phi (checked by CLI11).
+void add_interpolation_option(CLI::App* command, std::string* value);
+// "" (not given): nothing; otherwise the scheme named.
+std::optional<FieldInterpolationChoice> interpolation_option(const std::string& name);
+
 // --backend: "" keeps the campaign's choice; otherwise auto, gpu or cpu (checked by CLI11).
 BackendChoice backend_option(const std::string& name, BackendChoice campaign_choice);
 

@@ -20,6 +20,7 @@
 #include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
+#include "host/model/field_interpolation.h"
 #include "host/outputs/zvc_file.h"
 
 namespace eglider {
@@ -188,6 +189,7 @@ void add_zvc_command(CLI::App& app, ZvcOptions& o) {
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--out", o.out, "Write the map as HDF5 (FILE.h5)");
   cmd->add_flag("--json", o.json, "Print the summary as one JSON object");
+  add_interpolation_option(cmd, &o.interpolation);
 }
 
 int run_zvc_command(const ZvcOptions& o) {
@@ -210,7 +212,8 @@ int run_zvc_command(const ZvcOptions& o) {
   if (extent_given)
     map_settings.extent_m = parse_extent(o.extent);
 
-  const CampaignSettings settings = load_campaign_file(o.campaign_path);
+  const CampaignSettings settings = with_analysis_interpolation(
+      load_campaign_file(o.campaign_path), interpolation_option(o.interpolation));
   if (!o.out.empty())
     check_hdf5_output("--out", o.out, settings);
   const double qm = charge_to_mass_of(o, settings);

@@ -17,6 +17,7 @@ struct ZvcOptions {
   int threads = 0;
   std::string out;
   bool json = false;
+  std::string interpolation;  // --interpolation; empty: the analyses' default
 };
 
 // `eglider zvc`: the zero-velocity map U on a plane, with the equilibria in it.

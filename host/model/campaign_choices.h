@@ -23,6 +23,9 @@ inline constexpr ChoiceTable<FieldSourceChoice, 4> kFieldSourceChoices{
      {"synthetic", FieldSourceChoice::kSynthetic}}};
 inline constexpr ChoiceTable<OutsidePolicyChoice, 2> kOutsidePolicyChoices{
     {{"zero", OutsidePolicyChoice::kZero}, {"error", OutsidePolicyChoice::kError}}};
+inline constexpr ChoiceTable<FieldInterpolationChoice, 2> kFieldInterpolationChoices{
+    {{"trilinear-e", FieldInterpolationChoice::kTrilinearE},
+     {"tricubic-phi", FieldInterpolationChoice::kTricubicPhi}}};
 inline constexpr ChoiceTable<SyntheticGridChoice, 2> kSyntheticGridChoices{
     {{"study", SyntheticGridChoice::kStudy}, {"full", SyntheticGridChoice::kFull}}};
 inline constexpr ChoiceTable<IntegratorChoice, 2> kIntegratorChoices{

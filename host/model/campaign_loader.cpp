@@ -68,6 +68,7 @@ const std::vector<KeySpec> kFieldKeys{
     {"file", "field file path, needed for source = \"file\""},
     {"model", "synthetic field model name, needed for source = \"synthetic\""},
     {"outside", "zero or error"},
+    {"interpolation", "trilinear-e or tricubic-phi (gridded fields)"},
     {"scale", "factor on E and phi"},
     {"symmetry", "none, mirror-y, mirror-z or quarter-yz (source = \"file\")"},
     {"body_center_grid", "[x, y, z] body centre in the file's grid coordinates, m"},
@@ -355,7 +356,25 @@ void parse_synthetic_grid(const TomlTableReader& r, FieldSection& f) {
   check_positive(r, "grid_spacing", f.grid_spacing_m, "m");
 }
 
-FieldSection parse_field(const TomlTableReader& r) {
+// The default follows what the campaign computes: a dispersion keeps the trilinear E the
+// propagators have always used; a basin map is an analysis and uses the interpolant whose
+// gradient is its potential's (docs/interpolation.md).
+void parse_interpolation(const TomlTableReader& r, CampaignKind kind, FieldSection& f) {
+  const bool gridded =
+      f.source == FieldSourceChoice::kFile || f.source == FieldSourceChoice::kSynthetic;
+  f.interpolation_given = r.has("interpolation");
+  if (f.interpolation_given && !gridded) {
+    r.fail("interpolation", fmt::format("only valid with a gridded field (field.source = \"file\" "
+                                        "or \"synthetic\"; field.source is \"{}\")",
+                                        choice_name(kFieldSourceChoices, f.source)));
+  }
+  f.interpolation =
+      read_choice(r, "interpolation", kFieldInterpolationChoices,
+                  kind == CampaignKind::kBasin ? FieldInterpolationChoice::kTricubicPhi
+                                               : FieldInterpolationChoice::kTrilinearE);
+}
+
+FieldSection parse_field(const TomlTableReader& r, CampaignKind kind) {
   FieldSection f;
   f.source = read_choice(r, "source", kFieldSourceChoices, FieldSourceChoice::kNone);
   check_source_key(r, "uniform", f.source, FieldSourceChoice::kUniform);
@@ -372,6 +391,7 @@ FieldSection parse_field(const TomlTableReader& r) {
     r.fail("model", "must name a synthetic field model");
   }
   f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kZero);
+  parse_interpolation(r, kind, f);
   f.scale = r.number_or("scale", 1.0);
   r.check(f.scale >= 0.0, "scale", f.scale, "must be >= 0");
   parse_field_placement(r, f);
@@ -551,7 +571,7 @@ CampaignSettings parse_campaign_toml(std::string_view text, const std::string& s
   settings.orbit = parse_orbit(sections.orbit);
   settings.spacecraft = parse_spacecraft(sections.spacecraft);
   settings.sun = parse_sun(sections.sun);
-  settings.field = parse_field(sections.field);
+  settings.field = parse_field(sections.field, settings.campaign.kind);
   settings.propagation = parse_propagation(sections.propagation, settings.body);
   settings.initial = parse_initial(sections.initial, settings.body, settings.propagation);
   settings.hold = parse_hold(sections.hold, settings.initial);

@@ -16,6 +16,9 @@ enum class SrpChoice { kNone, kCannonball };
 enum class ShadowChoice { kNone, kCylindrical, kConical };
 enum class FieldSourceChoice { kNone, kUniform, kFile, kSynthetic };
 enum class OutsidePolicyChoice { kZero, kError };
+// How a gridded field is sampled (docs/interpolation.md): trilinear in the stored E and phi
+// separately, or the tricubic interpolant of phi with E = -grad phi exactly.
+enum class FieldInterpolationChoice { kTrilinearE, kTricubicPhi };
 enum class SyntheticGridChoice { kStudy, kFull };
 enum class IntegratorChoice { kRk4, kDopri5 };
 enum class CampaignKind { kDispersion, kBasin };
@@ -68,6 +71,11 @@ struct FieldSection {
   std::string file;   // for source = "file", resolved relative to the campaign file
   std::string model;  // for source = "synthetic"
   OutsidePolicyChoice outside;
+  // Resolved: the key's value, or the default of the campaign's kind (trilinear-e for a
+  // dispersion, tricubic-phi for a basin map); the analysis commands resolve it again for
+  // themselves when the key is absent (host/model/field_interpolation.h).
+  FieldInterpolationChoice interpolation;
+  bool interpolation_given;
   double scale;  // multiplies E and phi of any field
   // Placement overrides for source = "file" (empty / nullopt: as the file says).
   std::string symmetry;

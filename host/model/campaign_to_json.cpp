@@ -48,6 +48,7 @@ nlohmann::json field_to_json(const FieldSection& f) {
       json["uniform"] = f.uniform_V_m;
       break;
     case FieldSourceChoice::kFile:
+      json["interpolation"] = choice_name(kFieldInterpolationChoices, f.interpolation);
       json["file"] = f.file;
       if (!f.symmetry.empty())
         json["symmetry"] = f.symmetry;
@@ -55,6 +56,7 @@ nlohmann::json field_to_json(const FieldSection& f) {
         json["body_center_grid"] = *f.body_center_grid_m;
       break;
     case FieldSourceChoice::kSynthetic:
+      json["interpolation"] = choice_name(kFieldInterpolationChoices, f.interpolation);
       json["model"] = f.model;
       json["parameters"] = f.parameters;
       json["grid"] = choice_name(kSyntheticGridChoices, f.grid);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "fields/formats/native_field_file.h"
+#include "host/model/field_interpolation.h"
 
 namespace eglider {
 
@@ -31,6 +32,7 @@ nlohmann::ordered_json describe_field(const FieldSection& field, const FieldData
                                 g.body_center_grid_m.z};
   json["symmetry"] = symmetry_name(g.symmetry);
   json["outside"] = field.outside == OutsidePolicyChoice::kError ? "error" : "zero";
+  json["interpolation"] = interpolation_name(field.interpolation);
   json["scale"] = field.scale;
   return json;
 }
@@ -45,10 +47,11 @@ std::string field_summary_line(const FieldSection& field, const FieldData* data)
     return "none";
   }
   const GridGeometry& g = data->geometry;
-  return fmt::format("{}{} on {} x {} x {} nodes, symmetry {}, scale {}",
+  return fmt::format("{}{} on {} x {} x {} nodes, symmetry {}, interpolation {}, scale {}",
                      data->metadata.synthetic ? "SYNTHETIC (not PIC data) " : "",
                      data->metadata.source, g.nodes[0], g.nodes[1], g.nodes[2],
-                     symmetry_name(g.symmetry), field.scale);
+                     symmetry_name(g.symmetry), interpolation_name(field.interpolation),
+                     field.scale);
 }
 
 }  // namespace eglider

@@ -89,7 +89,10 @@ CampaignField make_campaign_field(const CampaignSettings& s) {
                                   : full_domain_grid(f.grid_extent_m, f.grid_spacing_m);
     data = std::make_shared<FieldData>(generate_synthetic_field(*model, grid));
   }
-  return {data->view(f.scale), data};
+  const GridField view = data->view(f.scale);
+  if (f.interpolation == FieldInterpolationChoice::kTricubicPhi)
+    return {tricubic_view(view), data};
+  return {view, data};
 }
 
 TranslationalState make_initial_state(const CampaignSettings& s) {

@@ -6,6 +6,7 @@
 #include "fields/field_data.h"
 #include "host/model/campaign_settings.h"
 #include "kernels/fields/analytic_fields.h"
+#include "kernels/fields/field_sampler.h"
 #include "kernels/physics/dynamics.h"
 #include "kernels/propagate.h"
 
@@ -13,14 +14,15 @@ namespace eglider {
 
 // The campaign's field: a sampler, and for gridded fields the data it points into.
 struct CampaignField {
-  std::variant<NoField, UniformField, GridField> sampler;
+  FieldSampler sampler;
   std::shared_ptr<const FieldData> data;  // null for analytic sources
 };
 
 HeliocentricOrbit make_heliocentric_orbit(const OrbitSection& orbit);
 DynamicsModel make_dynamics_model(const CampaignSettings& settings);
 PropagationSettings make_propagation_settings(const CampaignSettings& settings);
-// Loads the field file or generates the synthetic model on its grid; InputError on bad input.
+// Loads the field file or generates the synthetic model on its grid, sampled as
+// field.interpolation says; InputError on bad input.
 CampaignField make_campaign_field(const CampaignSettings& settings);
 TranslationalState make_initial_state(const CampaignSettings& settings);
 

@@ -180,6 +180,19 @@ TEST_CASE("out-of-range values", "[campaign]") {
   });
 }
 
+TEST_CASE("field.interpolation: a known scheme, and only for a gridded field", "[campaign]") {
+  check_errors({
+      {with_appended("[field]\nsource = \"synthetic\"\nmodel = \"pic-like\"\n"
+                     "interpolation = \"tricubic\"\n"),
+       "bad.toml:17: field.interpolation: must be one of \"trilinear-e\", \"tricubic-phi\" (got "
+       "\"tricubic\")"},
+      {with_appended("[field]\nsource = \"uniform\"\nuniform = [1, 0, 0]\n"
+                     "interpolation = \"tricubic-phi\"\n"),
+       "bad.toml:17: field.interpolation: only valid with a gridded field (field.source = "
+       "\"file\" or \"synthetic\"; field.source is \"uniform\")"},
+  });
+}
+
 TEST_CASE("initial position inside the body or beyond the escape distance", "[campaign]") {
   check_errors({
       {with_line(11, "position = [10, 0, 0]"),

@@ -1,7 +1,9 @@
 // What the loader fills in when a file says nothing, and what campaign_to_json writes back.
 #include <catch2/catch.hpp>
 
+#include "host/base/errors.h"
 #include "host/model/campaign_loader.h"
+#include "host/model/field_interpolation.h"
 #include "tests/support/campaign_fixture.h"
 
 namespace eglider {
@@ -189,6 +191,36 @@ TEST_CASE("campaign_to_json writes field keys and vector list values as in the f
                                         {"scale", 1.0},
                                         {"uniform", {0.1, 0.0, 0.0}}});
   CHECK(json["dispersion"][0]["values"] == nlohmann::json{{0.0, 0.0, 0.0}, {1e-3, 0.0, 0.0}});
+}
+
+TEST_CASE("field.interpolation defaults by campaign kind; the analyses resolve it again",
+          "[campaign]") {
+  const auto synthetic = [](testing::CampaignToml campaign) {
+    return parse_campaign_toml(
+        campaign.set("field", {{"source", "synthetic"}, {"model", "pic-like"}}).str(), "x.toml");
+  };
+  const CampaignSettings dispersion = synthetic(minimal());
+  CHECK(dispersion.field.interpolation == FieldInterpolationChoice::kTrilinearE);
+  CHECK(campaign_to_json(dispersion)["field"]["interpolation"] == "trilinear-e");
+  // A basin map is an analysis: its propagations and its equilibria use tricubic-phi.
+  CHECK(load_campaign_file(std::string(EGLIDER_SOURCE_DIR) + "/campaigns/basin-default.toml")
+            .field.interpolation == FieldInterpolationChoice::kTricubicPhi);
+  // An analysis takes tricubic-phi unless the file names a scheme; the command's option wins.
+  CHECK(with_analysis_interpolation(dispersion, std::nullopt).field.interpolation ==
+        FieldInterpolationChoice::kTricubicPhi);
+  CHECK(with_analysis_interpolation(dispersion, FieldInterpolationChoice::kTrilinearE)
+            .field.interpolation == FieldInterpolationChoice::kTrilinearE);
+  const CampaignSettings named = parse_campaign_toml(
+      minimal()
+          .set("field",
+               {{"source", "synthetic"}, {"model", "pic-like"}, {"interpolation", "trilinear-e"}})
+          .str(),
+      "x.toml");
+  CHECK(with_analysis_interpolation(named, std::nullopt).field.interpolation ==
+        FieldInterpolationChoice::kTrilinearE);
+  CHECK_THROWS_AS(with_analysis_interpolation(parse_campaign_toml(minimal().str(), "x.toml"),
+                                              FieldInterpolationChoice::kTricubicPhi),
+                  InputError);
 }
 
 }  // namespace

@@ -5,9 +5,12 @@
 eglider_cli_case(equilibria_reference_json CODE 0
                  ARGS equilibria campaigns/reference.toml --qm 0 --json
                  STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": false.*\"convention\": \"U\\(r\\) = .*C = \\|v\\|\\^2 \\+ 2U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
-# The default campaign's synthetic field: the stable sunlit hover point at x = -42 m.
+# The default campaign's synthetic field: the stable sunlit hover point at x = -42 m. Its Q/M
+# was chosen from the trilinear E_x at -42 m, so the point is there under trilinear-e (under
+# the analyses' default tricubic-phi it sits where the tricubic E_x balances, 5 cm further out).
 eglider_cli_case(equilibria_default_stable_sunlit CODE 0
                  ARGS equilibria campaigns/default.toml --qm -6.5642e-5 --json
+                      --interpolation trilinear-e
                  STDOUT "\"synthetic\": true.*\"position\": \\[\n +-42\\.000[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],[^}]*\"class\": \"stable\"")
 eglider_cli_case(equilibria_table CODE 0
                  ARGS equilibria campaigns/reference.toml --qm-list 0,1e-6
@@ -51,3 +54,18 @@ eglider_cli_case(equilibria_very_wide_region_warns CODE 0
                  ARGS equilibria campaigns/reference.toml --qm 0
                       --region -60000,60000,-600,600,-600,600
                  STDERR "warning: --region: 64 seeds per axis lie 1875 m apart, coarser than the default region's 25 m")
+
+# The interpolation scheme: the analyses' default is tricubic-phi and every output names it;
+# --interpolation overrides it, and is refused where there is no grid to interpolate.
+eglider_cli_case(equilibria_interpolation_default CODE 0
+                 ARGS equilibria campaigns/default.toml --qm -6.5642e-5 --json
+                 STDOUT "\"field\": {.*\"interpolation\": \"tricubic-phi\".*\"convention\"")
+eglider_cli_case(equilibria_interpolation_table CODE 0
+                 ARGS equilibria campaigns/default.toml --qm -6.5642e-5 --interpolation trilinear-e
+                 STDOUT "field +SYNTHETIC .*interpolation trilinear-e")
+eglider_cli_case(equilibria_interpolation_unknown CODE 2
+                 ARGS equilibria campaigns/default.toml --qm 0 --interpolation tricubic
+                 STDERR "--interpolation: tricubic not in {trilinear-e,tricubic-phi}")
+eglider_cli_case(equilibria_interpolation_no_grid CODE 2
+                 ARGS equilibria campaigns/reference.toml --qm 0 --interpolation tricubic-phi
+                 STDERR "--interpolation: only valid with a gridded field")

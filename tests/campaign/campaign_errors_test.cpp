@@ -189,7 +189,7 @@ TEST_CASE("field.interpolation: a known scheme, and only for a gridded field", "
       {with_appended("[field]\nsource = \"uniform\"\nuniform = [1, 0, 0]\n"
                      "interpolation = \"tricubic-phi\"\n"),
        "bad.toml:17: field.interpolation: only valid with a gridded field (field.source = "
-       "\"file\" or \"synthetic\"; field.source is \"uniform\")"},
+       "\"file\" or \"synthetic\"; field.source is \"uniform\") (got \"tricubic-phi\")"},
   });
 }
 

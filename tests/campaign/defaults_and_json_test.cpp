@@ -193,7 +193,7 @@ TEST_CASE("campaign_to_json writes field keys and vector list values as in the f
   CHECK(json["dispersion"][0]["values"] == nlohmann::json{{0.0, 0.0, 0.0}, {1e-3, 0.0, 0.0}});
 }
 
-TEST_CASE("field.interpolation defaults by campaign kind; the analyses resolve it again",
+TEST_CASE("field.interpolation defaults by campaign kind, and the analyses resolve it again",
           "[campaign]") {
   const auto synthetic = [](testing::CampaignToml campaign) {
     return parse_campaign_toml(

@@ -15,15 +15,6 @@
 #include "kernels/physics/hd.h"
 #include "kernels/physics/vec3.h"
 
-// On the device the 64-node sum runs its z and y loops rolled: fully unrolled, the compiler
-// hoists all 64 loads and the propagation kernels (dopri5's stages are live across the right-hand
-// side) spill. The x loop, over weights held in registers, stays unrolled.
-#if defined(__CUDA_ARCH__)
-#define EGLIDER_TRICUBIC_ROLLED _Pragma("unroll 1")
-#else
-#define EGLIDER_TRICUBIC_ROLLED
-#endif
-
 namespace eglider {
 
 // phi and its derivatives, in the grid's own (mirrored) frame, per unit length.
@@ -133,11 +124,9 @@ EGLIDER_HD PotentialDerivatives tricubic_derivatives(const GridGeometry& g,
   // Sums over the stencil of phi times the products of the axes' weights: value (v), first
   // derivatives (x, y, z) and second derivatives (xx ... yz), in units of the cell.
   double v = 0, x = 0, y = 0, z = 0, xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
-  EGLIDER_TRICUBIC_ROLLED
   for (int c = 0; c < 4; ++c) {
     const detail::SlotWeight wz = detail::folded_weight(az, c);
     const int k = detail::slot_node(az, c);
-    EGLIDER_TRICUBIC_ROLLED
     for (int b = 0; b < 4; ++b) {
       const detail::SlotWeight wy = detail::folded_weight(ay, b);
       const int j = detail::slot_node(ay, b);

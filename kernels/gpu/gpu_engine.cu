@@ -192,15 +192,15 @@ struct BatchSlot {
 struct GpuEngine::Impl {
   EngineSettings settings;
   GpuEngineTuning tuning;
-  std::variant<NoField, UniformField, GridField> field;
+  FieldSampler field;
   std::unique_ptr<DeviceTexture> texture;
+  DeviceBuffer<double> tricubic_nodes;  // a TricubicGridField's nodes; field points into them
   DeviceBuffer<DispersionPlan> plan;
   BatchSlot slots[2];
   long long launched = 0, finished = 0;  // batches so far; slot of batch b: b % 2
 };
 
-GpuEngine::GpuEngine(const EngineSettings& settings,
-                     const std::variant<NoField, UniformField, GridField>& field, TextureMode mode,
+GpuEngine::GpuEngine(const EngineSettings& settings, const FieldSampler& field, TextureMode mode,
                      const DispersionPlan& plan, GpuEngineTuning tuning)
     : impl_(std::make_unique<Impl>()) {
   impl_->settings = settings;
@@ -208,6 +208,15 @@ GpuEngine::GpuEngine(const EngineSettings& settings,
   impl_->field = field;
   if (const GridField* grid = std::get_if<GridField>(&field)) {
     impl_->texture = std::make_unique<DeviceTexture>(*grid, mode);
+  } else if (const TricubicGridField* tricubic = std::get_if<TricubicGridField>(&field)) {
+    const GridGeometry& g = tricubic->geometry;
+    const size_t values = 4ull * g.nodes[0] * g.nodes[1] * g.nodes[2];
+    impl_->tricubic_nodes = device_alloc<double>(values);
+    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->tricubic_nodes.get(), tricubic->nodes,
+                                  values * sizeof(double), cudaMemcpyHostToDevice));
+    TricubicGridField device_field = *tricubic;
+    device_field.nodes = impl_->tricubic_nodes.get();
+    impl_->field = device_field;
   }
   impl_->plan = device_alloc<DispersionPlan>(1);
   EGLIDER_CUDA_CHECK(
@@ -249,6 +258,9 @@ void GpuEngine::launch(long long first, long long count) {
     launch_sample_kernel(s.tuning, next, grid, stream, s.settings,
                          CellCachedTextureField{s.texture->sampler(), {}}, slot.draws.get(), count,
                          slot.results.get());
+  } else if (const TricubicGridField* tricubic = std::get_if<TricubicGridField>(&s.field)) {
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, *tricubic, slot.draws.get(),
+                         count, slot.results.get());
   } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
     launch_sample_kernel(s.tuning, next, grid, stream, s.settings, *uniform, slot.draws.get(),
                          count, slot.results.get());

@@ -8,8 +8,7 @@
 #include "kernels/dispersion/dispersion_plan.h"
 #include "kernels/engine/engine_settings.h"
 #include "kernels/engine/sample_result.h"
-#include "kernels/fields/analytic_fields.h"
-#include "kernels/fields/grid_field.h"
+#include "kernels/fields/field_sampler.h"
 #include "kernels/gpu/gpu_field.h"
 
 namespace eglider {
@@ -34,8 +33,9 @@ struct GpuBatchView {
 
 class GpuEngine {
  public:
-  GpuEngine(const EngineSettings& settings,
-            const std::variant<NoField, UniformField, GridField>& field, TextureMode mode,
+  // A GridField is bound to the float4 texture (`mode`); a TricubicGridField's FP64 nodes are
+  // copied to device global memory and read by the same sampler as the CPU (`mode` unused).
+  GpuEngine(const EngineSettings& settings, const FieldSampler& field, TextureMode mode,
             const DispersionPlan& plan, GpuEngineTuning tuning = {});
   ~GpuEngine();
   GpuEngine(const GpuEngine&) = delete;

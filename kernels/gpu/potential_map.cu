@@ -96,18 +96,38 @@ GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField
   return launch(model, field, body_radius_m, plane, axis0_m, axis1_m);
 }
 
-GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
-                                  const std::vector<double>& axis0_m,
-                                  const std::vector<double>& axis1_m) {
+namespace {
+
+// Both gridded samplers over a device copy of their FP64 nodes.
+template <class Gridded>
+GpuPotentialMap launch_gridded(const DynamicsModel& model, const Gridded& field,
+                               double body_radius_m, const MapPlaneAxes& plane,
+                               const std::vector<double>& axis0_m,
+                               const std::vector<double>& axis1_m) {
   const GridGeometry& g = field.geometry;
   const size_t values = 4ull * g.nodes[0] * g.nodes[1] * g.nodes[2];
   const auto d_nodes = device_alloc<double>(values);
   EGLIDER_CUDA_CHECK(
       cudaMemcpy(d_nodes.get(), field.nodes, values * sizeof(double), cudaMemcpyHostToDevice));
-  GridField device_field = field;
+  Gridded device_field = field;
   device_field.nodes = d_nodes.get();
   return launch(model, device_field, body_radius_m, plane, axis0_m, axis1_m);
+}
+
+}  // namespace
+
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
+                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m) {
+  return launch_gridded(model, field, body_radius_m, plane, axis0_m, axis1_m);
+}
+
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const TricubicGridField& field,
+                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m) {
+  return launch_gridded(model, field, body_radius_m, plane, axis0_m, axis1_m);
 }
 
 }  // namespace eglider

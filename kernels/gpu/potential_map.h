@@ -7,6 +7,7 @@
 
 #include "kernels/fields/analytic_fields.h"
 #include "kernels/fields/grid_field.h"
+#include "kernels/fields/tricubic_grid_field.h"
 #include "kernels/physics/potential.h"
 
 namespace eglider {
@@ -65,6 +66,11 @@ GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField
 // The field's FP64 nodes (host memory) are copied to device global memory and read by the same
 // GridField sampler as the CPU: no texture, no float rounding.
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
+                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m);
+// The same over the tricubic interpolant of the nodes' phi (kernels/fields/tricubic.h).
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const TricubicGridField& field,
                                   double body_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);

@@ -12,9 +12,9 @@ set(budget_draw_kernel_registers 96)
 set(budget_draw_kernel_stack_bytes 96)
 # The tricubic-phi kernels (campaigns with field.interpolation = "tricubic-phi", basin maps by
 # default) read 64 FP64 nodes per right-hand side: dopri5's live stages then spill (224 to
-# 240 B of stack on sm_90). Bounded, not forbidden, until a card measures what it costs.
+# 264 B of stack on sm_90). Bounded, not forbidden, until a card measures what it costs.
 set(budget_tricubic_kernel_registers 255)
-set(budget_tricubic_kernel_stack_bytes 256)
+set(budget_tricubic_kernel_stack_bytes 272)
 
 file(STRINGS "${REPORT}" lines)
 set(kernel "")

@@ -15,6 +15,7 @@
 #include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/model_factory.h"
+#include "host/model/field_interpolation.h"
 #include "host/outputs/hover_file.h"
 
 namespace eglider {
@@ -120,6 +121,7 @@ void add_hover_command(CLI::App& app, HoverOptions& o) {
       ->check(CLI::IsMember(choice_list_strings(kPlasmaScalingChoices)));
   cmd->add_flag("--json", o.json, "Print one JSON object");
   cmd->add_option("--out", o.out, "Also write the curves to this HDF5 file");
+  add_interpolation_option(cmd, &o.interpolation);
 }
 
 int run_hover_command(const HoverOptions& o) {
@@ -133,7 +135,8 @@ int run_hover_command(const HoverOptions& o) {
     }
   }
   require_curves_memory(o.points, requests);
-  CampaignSettings settings = load_campaign_file(o.campaign_path);
+  CampaignSettings settings = with_analysis_interpolation(load_campaign_file(o.campaign_path),
+                                                          interpolation_option(o.interpolation));
   apply_plasma_scaling_option(o.plasma_scaling, settings);
   if (!o.out.empty())
     check_hdf5_output("--out", o.out, settings);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "fields/formats/native_field_file.h"
+#include "host/model/field_interpolation.h"
 
 namespace eglider {
 
@@ -31,6 +32,7 @@ nlohmann::ordered_json describe_field(const FieldSection& field, const FieldData
                                 g.body_center_grid_m.z};
   json["symmetry"] = symmetry_name(g.symmetry);
   json["outside"] = field.outside == OutsidePolicyChoice::kError ? "error" : "zero";
+  json["interpolation"] = interpolation_name(field.interpolation);
   // model_parameters above are those generated; at 1 AU they are in plasma_scaling.
   json["plasma_scaling"] = data->metadata.plasma_scaling.is_null() ? nlohmann::ordered_json("none")
                                                                    : data->metadata.plasma_scaling;
@@ -50,9 +52,10 @@ std::string field_summary_line(const FieldSection& field, const FieldData* data)
   const GridGeometry& g = data->geometry;
   const nlohmann::ordered_json& scaling = data->metadata.plasma_scaling;
   return fmt::format(
-      "{}{} on {} x {} x {} nodes, symmetry {}, scale {}{}",
+      "{}{} on {} x {} x {} nodes, symmetry {}, interpolation {}, scale {}{}",
       data->metadata.synthetic ? "SYNTHETIC (not PIC data) " : "", data->metadata.source,
-      g.nodes[0], g.nodes[1], g.nodes[2], symmetry_name(g.symmetry), field.scale,
+      g.nodes[0], g.nodes[1], g.nodes[2], symmetry_name(g.symmetry),
+      interpolation_name(field.interpolation), field.scale,
       scaling.is_null() ? ""
                         : fmt::format(", plasma scaled from 1 AU to {} AU "
                                       "(solar-wind, T_e ~ d^-{})",

@@ -389,25 +389,22 @@ void parse_plasma_scaling(const TomlTableReader& r, FieldSection& f) {
           "must be within [-0.5, 1.5] (measured: 0.3 fast wind to 0.6 slow wind)");
 }
 
-// The default follows what the campaign computes: a dispersion keeps the trilinear E the
-// propagators have always used; a basin map is an analysis and uses the interpolant whose
-// gradient is its potential's (docs/interpolation.md).
-void parse_interpolation(const TomlTableReader& r, CampaignKind kind, FieldSection& f) {
+// trilinear-e is the default everywhere until the consistent scheme's Hessian is continuous:
+// the C1 tricubic's second derivatives jump at the nodes and flip stability classes there
+// (docs/interpolation.md, "The Hessian is the weak part").
+void parse_interpolation(const TomlTableReader& r, FieldSection& f) {
   const bool gridded =
       f.source == FieldSourceChoice::kFile || f.source == FieldSourceChoice::kSynthetic;
-  f.interpolation_given = r.has("interpolation");
-  if (f.interpolation_given && !gridded) {
+  if (r.has("interpolation") && !gridded) {
     r.fail("interpolation", fmt::format("only valid with a gridded field (field.source = \"file\" "
                                         "or \"synthetic\"; field.source is \"{}\")",
                                         choice_name(kFieldSourceChoices, f.source)));
   }
-  f.interpolation =
-      read_choice(r, "interpolation", kFieldInterpolationChoices,
-                  kind == CampaignKind::kBasin ? FieldInterpolationChoice::kTricubicPhi
-                                               : FieldInterpolationChoice::kTrilinearE);
+  f.interpolation = read_choice(r, "interpolation", kFieldInterpolationChoices,
+                                FieldInterpolationChoice::kTrilinearE);
 }
 
-FieldSection parse_field(const TomlTableReader& r, CampaignKind kind) {
+FieldSection parse_field(const TomlTableReader& r) {
   FieldSection f;
   f.source = read_choice(r, "source", kFieldSourceChoices, FieldSourceChoice::kNone);
   check_source_key(r, "uniform", f.source, FieldSourceChoice::kUniform);
@@ -424,7 +421,7 @@ FieldSection parse_field(const TomlTableReader& r, CampaignKind kind) {
     r.fail("model", "must name a synthetic field model");
   }
   f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kError);
-  parse_interpolation(r, kind, f);
+  parse_interpolation(r, f);
   f.scale = r.number_or("scale", 1.0);
   r.check(f.scale >= 0.0, "scale", f.scale, "must be >= 0");
   parse_field_placement(r, f);
@@ -608,7 +605,7 @@ CampaignSettings parse_campaign_toml(std::string_view text, const std::string& s
   settings.orbit = parse_orbit(sections.orbit);
   settings.spacecraft = parse_spacecraft(sections.spacecraft);
   settings.sun = parse_sun(sections.sun);
-  settings.field = parse_field(sections.field, settings.campaign.kind);
+  settings.field = parse_field(sections.field);
   settings.propagation = parse_propagation(sections.propagation, settings.body);
   settings.initial =
       parse_initial(sections.initial, settings.body, settings.spacecraft, settings.propagation);

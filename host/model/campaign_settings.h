@@ -72,11 +72,9 @@ struct FieldSection {
   std::string file;   // for source = "file", resolved relative to the campaign file
   std::string model;  // for source = "synthetic"
   OutsidePolicyChoice outside;
-  // Resolved: the key's value, or the default of the campaign's kind (trilinear-e for a
-  // dispersion, tricubic-phi for a basin map); the analysis commands resolve it again for
-  // themselves when the key is absent (host/model/field_interpolation.h).
+  // The key's value, trilinear-e without it; the analysis commands' --interpolation overrides
+  // it (host/model/field_interpolation.h).
   FieldInterpolationChoice interpolation;
-  bool interpolation_given;
   double scale;  // multiplies E and phi of any field
   // Placement overrides for source = "file" (empty / nullopt: as the file says).
   std::string symmetry;

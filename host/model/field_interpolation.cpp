@@ -20,8 +20,6 @@ CampaignSettings with_analysis_interpolation(CampaignSettings settings,
   }
   if (override)
     f.interpolation = *override;
-  else if (!f.interpolation_given)
-    f.interpolation = FieldInterpolationChoice::kTricubicPhi;
   return settings;
 }
 

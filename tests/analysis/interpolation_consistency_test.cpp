@@ -71,7 +71,7 @@ std::vector<Equilibrium> equilibria_of(const AnalysisModel& model) {
 
 TEST_CASE("tricubic-phi: every equilibrium found sits at a stationary point of the mapped U",
           "[analysis][interpolation]") {
-  const AnalysisModel model = pic_like_model(std::nullopt);  // the analyses' default
+  const AnalysisModel model = pic_like_model(FieldInterpolationChoice::kTricubicPhi);
   REQUIRE(std::holds_alternative<TricubicGridField>(model.field.sampler));
   const std::vector<Equilibrium> found = equilibria_of(model);
   REQUIRE(found.size() >= 2);  // the sunlit hover point and the sheath maximum at least
@@ -93,7 +93,7 @@ TEST_CASE("tricubic-phi: every equilibrium found sits at a stationary point of t
 
 TEST_CASE("tricubic-phi: grad U and the Hessian of the analysis model are U's derivatives",
           "[analysis][interpolation]") {
-  const AnalysisModel model = pic_like_model(std::nullopt);
+  const AnalysisModel model = pic_like_model(FieldInterpolationChoice::kTricubicPhi);
   const double d = 1e-3;
   for (Vec3 r : {Vec3{-42.3, 0.6, 1.1}, Vec3{-17.05, -0.2, 0.3}, Vec3{30.7, 12.4, -8.9},
                  Vec3{75.2, 22.1, 0.4}}) {

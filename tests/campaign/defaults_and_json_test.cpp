@@ -169,7 +169,8 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
                                         {"scale", 1.0},
                                         {"parameters", nlohmann::json::object()},
                                         {"grid", "study"},
-                                        {"plasma_scaling", "none"}});
+                                        {"plasma_scaling", "none"},
+                                        {"interpolation", "trilinear-e"}});
   CHECK(json["initial"]["position"] == std::vector<double>{177.453, 0.0, 0.0});
   CHECK(json["propagation"]["integrator"] == "dopri5");
   CHECK(json["propagation"]["duration"] == 86400.0);
@@ -201,7 +202,7 @@ TEST_CASE("campaign_to_json writes field keys and vector list values as in the f
   CHECK(json["dispersion"][0]["values"] == nlohmann::json{{0.0, 0.0, 0.0}, {1e-3, 0.0, 0.0}});
 }
 
-TEST_CASE("field.interpolation defaults by campaign kind, and the analyses resolve it again",
+TEST_CASE("field.interpolation defaults to trilinear-e, and the analyses' option overrides it",
           "[campaign]") {
   const auto synthetic = [](testing::CampaignToml campaign) {
     return parse_campaign_toml(
@@ -210,14 +211,14 @@ TEST_CASE("field.interpolation defaults by campaign kind, and the analyses resol
   const CampaignSettings dispersion = synthetic(minimal());
   CHECK(dispersion.field.interpolation == FieldInterpolationChoice::kTrilinearE);
   CHECK(campaign_to_json(dispersion)["field"]["interpolation"] == "trilinear-e");
-  // A basin map is an analysis: its propagations and its equilibria use tricubic-phi.
+  // A basin map too, until the consistent scheme's Hessian is continuous (docs/interpolation.md).
   CHECK(load_campaign_file(std::string(EGLIDER_SOURCE_DIR) + "/campaigns/basin-default.toml")
-            .field.interpolation == FieldInterpolationChoice::kTricubicPhi);
-  // An analysis takes tricubic-phi unless the file names a scheme; the command's option wins.
-  CHECK(with_analysis_interpolation(dispersion, std::nullopt).field.interpolation ==
-        FieldInterpolationChoice::kTricubicPhi);
-  CHECK(with_analysis_interpolation(dispersion, FieldInterpolationChoice::kTrilinearE)
             .field.interpolation == FieldInterpolationChoice::kTrilinearE);
+  // An analysis takes the campaign's scheme unless the command's option names one.
+  CHECK(with_analysis_interpolation(dispersion, std::nullopt).field.interpolation ==
+        FieldInterpolationChoice::kTrilinearE);
+  CHECK(with_analysis_interpolation(dispersion, FieldInterpolationChoice::kTricubicPhi)
+            .field.interpolation == FieldInterpolationChoice::kTricubicPhi);
   const CampaignSettings named = parse_campaign_toml(
       minimal()
           .set("field",

@@ -57,14 +57,14 @@ eglider_cli_case(equilibria_very_wide_region_warns CODE 0
                       --region -60000,60000,-600,600,-600,600
                  STDERR "warning: --region: 64 seeds per axis lie 1875 m apart, coarser than the default region's 7 m")
 
-# The interpolation scheme: the analyses' default is tricubic-phi and every output names it;
+# The interpolation scheme: the default is trilinear-e and every output names it;
 # --interpolation overrides it, and is refused where there is no grid to interpolate.
 eglider_cli_case(equilibria_interpolation_default CODE 0
                  ARGS equilibria campaigns/default.toml --qm -7.519e-6 --json
-                 STDOUT "\"field\": {.*\"interpolation\": \"tricubic-phi\".*\"convention\"")
+                 STDOUT "\"field\": {.*\"interpolation\": \"trilinear-e\".*\"convention\"")
 eglider_cli_case(equilibria_interpolation_table CODE 0
-                 ARGS equilibria campaigns/default.toml --qm -7.519e-6 --interpolation trilinear-e
-                 STDOUT "field +SYNTHETIC .*interpolation trilinear-e")
+                 ARGS equilibria campaigns/default.toml --qm -7.519e-6 --interpolation tricubic-phi
+                 STDOUT "field +SYNTHETIC .*interpolation tricubic-phi")
 eglider_cli_case(equilibria_interpolation_unknown CODE 2
                  ARGS equilibria campaigns/default.toml --qm 0 --interpolation tricubic
                  STDERR "--interpolation: tricubic not in {trilinear-e,tricubic-phi}")

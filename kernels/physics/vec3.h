@@ -56,5 +56,25 @@ EGLIDER_HD Vec3 operator*(const Mat3& a, Vec3 v) {
 EGLIDER_HD double trace(const Mat3& a) {
   return a.m[0][0] + a.m[1][1] + a.m[2][2];
 }
+EGLIDER_HD Mat3 operator*(const Mat3& a, const Mat3& b) {
+  Mat3 c{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      c.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j];
+  return c;
+}
+EGLIDER_HD Mat3 transpose(const Mat3& a) {
+  Mat3 t{};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      t.m[i][j] = a.m[j][i];
+  return t;
+}
+// a^T v without forming the transpose.
+EGLIDER_HD Vec3 transpose_times(const Mat3& a, Vec3 v) {
+  return {a.m[0][0] * v.x + a.m[1][0] * v.y + a.m[2][0] * v.z,
+          a.m[0][1] * v.x + a.m[1][1] * v.y + a.m[2][1] * v.z,
+          a.m[0][2] * v.x + a.m[1][2] * v.y + a.m[2][2] * v.z};
+}
 
 }  // namespace eglider

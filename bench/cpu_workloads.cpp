@@ -31,9 +31,9 @@ using Result = PropagationResult<kTranslationalStateSize>;
 // cpu_backend.cpp's scheme: chunks of 64 samples from a shared counter, every thread writing its
 // samples' own slots.
 template <class Field>
-void propagate_all(const TranslationalRhs<Field>& rhs, const PropagationSettings& settings,
-                   const TranslationalState* initial, long long n, int threads,
-                   std::vector<Result>* results) {
+void propagate_all(const TranslationalRhs<Field, PointMassGravity>& rhs,
+                   const PropagationSettings& settings, const TranslationalState* initial,
+                   long long n, int threads, std::vector<Result>* results) {
   constexpr long long kChunk = 64;
   std::atomic<long long> next{0};
   const auto work = [&] {
@@ -59,7 +59,7 @@ CpuRunStats run_field(const DynamicsModel& model, const Field& field,
                       long long n, int threads, int warmup, int repeats) {
   CpuRunStats stats;
   stats.threads = threads > 0 ? threads : default_cpu_threads();
-  const TranslationalRhs<Field> rhs{model, field};
+  const TranslationalRhs<Field, PointMassGravity> rhs{model, field};
   std::vector<Result> results(static_cast<size_t>(n));
   for (int w = 0; w < warmup; ++w)
     propagate_all(rhs, settings, initial, n, stats.threads, &results);

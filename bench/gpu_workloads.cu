@@ -170,7 +170,8 @@ __device__ __forceinline__ Result propagate_one(const Rhs& f, const PropagationS
 }
 
 template <class Field, bool kPerSampleQm, bool kTrajectory, bool kRk4Only>
-__global__ void bench_propagate_kernel(TranslationalRhs<Field> rhs, PropagationSettings settings,
+__global__ void bench_propagate_kernel(TranslationalRhs<Field, PointMassGravity> rhs,
+                                       PropagationSettings settings,
                                        const TranslationalState* __restrict__ initial,
                                        const double* __restrict__ qm, Result* results,
                                        long long count, double* trajectory, int every,
@@ -178,7 +179,7 @@ __global__ void bench_propagate_kernel(TranslationalRhs<Field> rhs, PropagationS
   const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
   if (i >= count)
     return;
-  TranslationalRhs<Field> f = rhs;
+  TranslationalRhs<Field, PointMassGravity> f = rhs;
   if constexpr (kPerSampleQm)
     f.model.charge_to_mass_C_kg = qm[i];
   if constexpr (kTrajectory) {
@@ -239,8 +240,9 @@ __global__ void reduce_results_kernel(Field field, const Result* __restrict__ re
 }
 
 template <class Field>
-using KernelPtr = void (*)(TranslationalRhs<Field>, PropagationSettings, const TranslationalState*,
-                           const double*, Result*, long long, double*, int, int);
+using KernelPtr = void (*)(TranslationalRhs<Field, PointMassGravity>, PropagationSettings,
+                           const TranslationalState*, const double*, Result*, long long, double*,
+                           int, int);
 
 // Only the combinations the workloads use are instantiated (each one compiles the whole
 // propagation loop): per-sample Q/M and trajectories with the texture field only.
@@ -346,7 +348,7 @@ GpuRunStats run_with_field(const Field& field, const DynamicsModel& model,
     EGLIDER_CUDA_CHECK(cudaMemset(d_trajectory.get(), 0, values * sizeof(double)));
   }
 
-  const TranslationalRhs<Field> rhs{model, field};
+  const TranslationalRhs<Field, PointMassGravity> rhs{model, field};
   const int block = options.block;
   const unsigned grid = static_cast<unsigned>((n + block - 1) / block);
   const auto launch = [&] {

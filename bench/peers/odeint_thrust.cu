@@ -42,7 +42,7 @@ using stepper_type =
 // One sample's slice of the zip: components 0-5 of x, then of dxdt.
 template <class Field>
 struct RhsFunctor {
-  TranslationalRhs<Field> rhs;
+  TranslationalRhs<Field, PointMassGravity> rhs;
   value_type t;
 
   template <class Tuple>
@@ -62,7 +62,7 @@ struct RhsFunctor {
 template <class Field>
 struct EnsembleSystem {
   long long n;
-  TranslationalRhs<Field> rhs;
+  TranslationalRhs<Field, PointMassGravity> rhs;
 
   void operator()(const state_type& x, state_type& dxdt, value_type t) const {
     const auto begin = thrust::make_zip_iterator(thrust::make_tuple(
@@ -104,7 +104,7 @@ OdeintRunStats run(const DynamicsModel& model, const Field& field,
       host[c * count + i] = initial[i].y[c];
   const state_type x0 = host;
   state_type x(6 * count);
-  const EnsembleSystem<Field> system{n, TranslationalRhs<Field>{model, field}};
+  const EnsembleSystem<Field> system{n, TranslationalRhs<Field, PointMassGravity>{model, field}};
   stepper_type stepper;
   const auto integrate = [&](long long step_count) {
     thrust::copy(x0.begin(), x0.end(), x.begin());

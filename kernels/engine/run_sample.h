@@ -79,13 +79,14 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
 // A sample from its drawn parameters: its models, the propagation with the hold tracker, the
 // outcome. The GPU backend draws in a kernel of its own and runs this from the draws in global
 // memory, so the propagation kernel keeps no per-target array (and no stack frame). The
-// integrator is a template parameter here so that each GPU kernel holds one integrator's
-// registers, not the larger of the two.
-template <IntegratorKind Integrator, class Field>
+// integrator and the gravity model (a tag of gravity.h) are template parameters here so that
+// each GPU kernel holds one integrator's and one gravity model's registers, and the point mass
+// keeps its code.
+template <IntegratorKind Integrator, class Gravity, class Field>
 EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Field& field,
                                              const SampleDraws& draws) {
   const SampleSetup setup = make_sample_setup(s, draws);
-  const TranslationalRhs<Field> rhs{setup.model, scaled(field, setup.field_scale)};
+  const TranslationalRhs<Field, Gravity> rhs{setup.model, scaled(field, setup.field_scale)};
   HoldTracker hold{s.hold, s.propagation.events.body_radius_m};
   if constexpr (Integrator == IntegratorKind::kRk4) {
     const auto run = propagate_rk4(rhs, s.propagation, setup.initial, hold);
@@ -100,9 +101,9 @@ EGLIDER_HD SampleResult simulate_sample_with(const EngineSettings& s, const Fiel
 // sample up, step() runs one trial, result() classifies it once done(). simulate_sample_with
 // runs the same steps in one call; the GPU's refilling kernel interleaves them with the next
 // sample's.
-template <class Field>
+template <class Field, class Gravity>
 struct Dopri5Sample {
-  using Rhs = TranslationalRhs<Field>;
+  using Rhs = TranslationalRhs<Field, Gravity>;
   Rhs rhs;
   HoldTracker hold;
   Dopri5Propagation<Rhs, kTranslationalStateSize> run;
@@ -120,12 +121,21 @@ struct Dopri5Sample {
   }
 };
 
+template <class Gravity, class Field>
+EGLIDER_HD SampleResult simulate_sample_as(const EngineSettings& s, const Field& field,
+                                           const SampleDraws& draws) {
+  return s.propagation.integrator == IntegratorKind::kRk4
+             ? simulate_sample_with<IntegratorKind::kRk4, Gravity>(s, field, draws)
+             : simulate_sample_with<IntegratorKind::kDopri5, Gravity>(s, field, draws);
+}
+
+// The campaign's gravity model is fixed for the run: one branch per sample, none per step.
 template <class Field>
 EGLIDER_HD SampleResult simulate_sample(const EngineSettings& s, const Field& field,
                                         const SampleDraws& draws) {
-  return s.propagation.integrator == IntegratorKind::kRk4
-             ? simulate_sample_with<IntegratorKind::kRk4>(s, field, draws)
-             : simulate_sample_with<IntegratorKind::kDopri5>(s, field, draws);
+  if (s.nominal_model.gravity.kind == GravityModelKind::kSphericalHarmonics)
+    return simulate_sample_as<SphericalHarmonicsGravity>(s, field, draws);
+  return simulate_sample_as<PointMassGravity>(s, field, draws);
 }
 
 template <class Field>

@@ -25,28 +25,29 @@ __global__ void __launch_bounds__(kThreadsPerBlock)
 
 // MinBlocksPerSm caps the registers at 65536 / (128 MinBlocksPerSm) per thread: 1 (or 2) leaves
 // the compiler free (up to 255); 3 and 4 (170, 128) trade spills for occupancy.
-template <IntegratorKind Integrator, int MinBlocksPerSm, class Field>
+// Gravity is a tag of kernels/physics/gravity.h: one kernel per gravity model.
+template <IntegratorKind Integrator, class Gravity, int MinBlocksPerSm, class Field>
 __global__ void __launch_bounds__(kThreadsPerBlock, MinBlocksPerSm)
     sample_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
                   long long count, SampleResult* results) {
   const long long i = blockIdx.x * static_cast<long long>(blockDim.x) + threadIdx.x;
   if (i >= count)
     return;
-  results[i] = simulate_sample_with<Integrator>(settings, field, draws[i]);
+  results[i] = simulate_sample_with<Integrator, Gravity>(settings, field, draws[i]);
 }
 
 // dopri5 with refilling lanes: a fixed grid of resident threads takes samples from a counter and
 // runs one trial per iteration, so a lane whose sample ended (an impact, an escape) starts the
 // next sample at the next trial instead of idling until its warp's longest sample ends. Which
 // thread runs a sample never changes its result.
-template <class Field>
+template <class Gravity, class Field>
 __global__ void __launch_bounds__(kThreadsPerBlock)
     refill_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
                   long long count, SampleResult* results, unsigned long long* next_sample) {
   long long i = static_cast<long long>(atomicAdd(next_sample, 1ull));
   if (i >= count)
     return;
-  Dopri5Sample<Field> sample;
+  Dopri5Sample<Field, Gravity> sample;
   sample.begin(settings, field, draws[i]);
   for (;;) {
     if (sample.done()) {
@@ -61,7 +62,7 @@ __global__ void __launch_bounds__(kThreadsPerBlock)
   }
 }
 
-template <class Field>
+template <class Gravity, class Field>
 void launch_refill(unsigned long long* next_sample, cudaStream_t stream,
                    const EngineSettings& settings, const Field& field, const SampleDraws* draws,
                    long long count, SampleResult* results) {
@@ -69,54 +70,71 @@ void launch_refill(unsigned long long* next_sample, cudaStream_t stream,
   EGLIDER_CUDA_CHECK(cudaGetDevice(&device));
   EGLIDER_CUDA_CHECK(cudaDeviceGetAttribute(&sms, cudaDevAttrMultiProcessorCount, device));
   EGLIDER_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(
-      &blocks_per_sm, refill_kernel<Field>, kThreadsPerBlock, 0));
+      &blocks_per_sm, refill_kernel<Gravity, Field>, kThreadsPerBlock, 0));
   const long long resident = static_cast<long long>(sms) * blocks_per_sm;
   const long long needed = (count + kThreadsPerBlock - 1) / kThreadsPerBlock;
   const unsigned grid = static_cast<unsigned>(std::max(1LL, std::min(resident, needed)));
   EGLIDER_CUDA_CHECK(cudaMemsetAsync(next_sample, 0, sizeof(unsigned long long), stream));
-  refill_kernel<<<grid, kThreadsPerBlock, 0, stream>>>(settings, field, draws, count, results,
-                                                       next_sample);
+  refill_kernel<Gravity>
+      <<<grid, kThreadsPerBlock, 0, stream>>>(settings, field, draws, count, results, next_sample);
 }
 
-template <IntegratorKind Integrator, class Field>
+template <IntegratorKind Integrator, class Gravity, class Field>
 void launch_with_budget(int min_blocks_per_sm, unsigned grid, cudaStream_t stream,
                         const EngineSettings& settings, const Field& field,
                         const SampleDraws* draws, long long count, SampleResult* results) {
   constexpr int block = kThreadsPerBlock;
   // Register budgets other than the compiler's own are built for the gridded field only, the
-  // default campaign's path: it is what GpuEngineTuning sweeps (bench/).
-  if constexpr (std::is_same_v<Field, CellCachedTextureField>) {
+  // default campaign's path with point-mass gravity: it is what GpuEngineTuning sweeps (bench/).
+  if constexpr (std::is_same_v<Field, CellCachedTextureField> &&
+                std::is_same_v<Gravity, PointMassGravity>) {
     switch (min_blocks_per_sm) {
       case 3:
-        sample_kernel<Integrator, 3>
+        sample_kernel<Integrator, Gravity, 3>
             <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
         return;
       case 4:
-        sample_kernel<Integrator, 4>
+        sample_kernel<Integrator, Gravity, 4>
             <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
         return;
       default:
         break;
     }
   }
-  sample_kernel<Integrator, 1><<<grid, block, 0, stream>>>(settings, field, draws, count, results);
+  sample_kernel<Integrator, Gravity, 1>
+      <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
 }
 
-// The campaign's integrator is fixed for the run: one kernel per integrator and field type.
+// The campaign's integrator and gravity model are fixed for the run: one kernel per integrator,
+// gravity model and field type.
+template <class Gravity, class Field>
+void launch_sample_kernel_as(const GpuEngineTuning& tuning, unsigned long long* next_sample,
+                             unsigned grid, cudaStream_t stream, const EngineSettings& settings,
+                             const Field& field, const SampleDraws* draws, long long count,
+                             SampleResult* results) {
+  const int min_blocks_per_sm = tuning.min_blocks_per_sm;
+  if (tuning.refill_lanes && settings.propagation.integrator == IntegratorKind::kDopri5) {
+    launch_refill<Gravity>(next_sample, stream, settings, field, draws, count, results);
+  } else if (settings.propagation.integrator == IntegratorKind::kRk4) {
+    launch_with_budget<IntegratorKind::kRk4, Gravity>(min_blocks_per_sm, grid, stream, settings,
+                                                      field, draws, count, results);
+  } else {
+    launch_with_budget<IntegratorKind::kDopri5, Gravity>(min_blocks_per_sm, grid, stream, settings,
+                                                         field, draws, count, results);
+  }
+}
+
 template <class Field>
 void launch_sample_kernel(const GpuEngineTuning& tuning, unsigned long long* next_sample,
                           unsigned grid, cudaStream_t stream, const EngineSettings& settings,
                           const Field& field, const SampleDraws* draws, long long count,
                           SampleResult* results) {
-  const int min_blocks_per_sm = tuning.min_blocks_per_sm;
-  if (tuning.refill_lanes && settings.propagation.integrator == IntegratorKind::kDopri5) {
-    launch_refill(next_sample, stream, settings, field, draws, count, results);
-  } else if (settings.propagation.integrator == IntegratorKind::kRk4) {
-    launch_with_budget<IntegratorKind::kRk4>(min_blocks_per_sm, grid, stream, settings, field,
-                                             draws, count, results);
+  if (settings.nominal_model.gravity.kind == GravityModelKind::kSphericalHarmonics) {
+    launch_sample_kernel_as<SphericalHarmonicsGravity>(tuning, next_sample, grid, stream, settings,
+                                                       field, draws, count, results);
   } else {
-    launch_with_budget<IntegratorKind::kDopri5>(min_blocks_per_sm, grid, stream, settings, field,
-                                                draws, count, results);
+    launch_sample_kernel_as<PointMassGravity>(tuning, next_sample, grid, stream, settings, field,
+                                              draws, count, results);
   }
 }
 
@@ -195,6 +213,8 @@ struct GpuEngine::Impl {
   std::variant<NoField, UniformField, GridField> field;
   std::unique_ptr<DeviceTexture> texture;
   DeviceBuffer<DispersionPlan> plan;
+  // Spherical-harmonics gravity: the coefficients in device memory; settings point into them.
+  DeviceBuffer<double> harmonic_c, harmonic_s;
   BatchSlot slots[2];
   long long launched = 0, finished = 0;  // batches so far; slot of batch b: b % 2
 };
@@ -208,6 +228,18 @@ GpuEngine::GpuEngine(const EngineSettings& settings,
   impl_->field = field;
   if (const GridField* grid = std::get_if<GridField>(&field)) {
     impl_->texture = std::make_unique<DeviceTexture>(*grid, mode);
+  }
+  HarmonicCoefficients& harmonics = impl_->settings.nominal_model.gravity.harmonics;
+  if (settings.nominal_model.gravity.kind == GravityModelKind::kSphericalHarmonics) {
+    const size_t n = static_cast<size_t>(harmonic_index(harmonics.degree + 1, 0));
+    impl_->harmonic_c = device_alloc<double>(n);
+    impl_->harmonic_s = device_alloc<double>(n);
+    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->harmonic_c.get(), harmonics.c, n * sizeof(double),
+                                  cudaMemcpyHostToDevice));
+    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->harmonic_s.get(), harmonics.s, n * sizeof(double),
+                                  cudaMemcpyHostToDevice));
+    harmonics.c = impl_->harmonic_c.get();
+    harmonics.s = impl_->harmonic_s.get();
   }
   impl_->plan = device_alloc<DispersionPlan>(1);
   EGLIDER_CUDA_CHECK(

@@ -1,6 +1,7 @@
 #pragma once
 // Translational equations of motion in RIC: frame terms + gravity + SRP + Q E / M. The model is
-// plain data; the field is a template parameter so each backend passes its own sampler.
+// plain data; the field is a template parameter so each backend passes its own sampler, and so is
+// the gravity model's evaluation (gravity.h).
 #include "kernels/fields/analytic_fields.h"
 #include "kernels/physics/gravity.h"
 #include "kernels/physics/hd.h"
@@ -18,17 +19,18 @@ struct DynamicsModel {
 };
 
 // Acceleration per unit mass of the active forces (gravity, SRP, electrostatic), without the
-// frame terms: the f/M of eqs. 7 and 9.
-template <class Field>
+// frame terms: the f/M of eqs. 7 and 9. Gravity is a tag of gravity.h (AnyGravity: any kind).
+template <class Gravity = AnyGravity, class Field>
 EGLIDER_HD Vec3 force_acceleration_m_s2(const DynamicsModel& model, const Field& field, double t_s,
                                         Vec3 r) {
-  const Vec3 gravity = gravity_acceleration(model.gravity, r);
+  const Vec3 gravity = Gravity::acceleration(model.gravity, model.frame, t_s, r);
   const Vec3 srp = srp_acceleration(model.srp, r, sun_distance_m(model.frame, t_s));
   const Vec3 electric = model.charge_to_mass_C_kg * field.sample(r).e_field_V_m;
   return gravity + srp + electric;
 }
 
-template <class Field>
+// The engine's kernels name the gravity tag (one kernel per model); host paths keep AnyGravity.
+template <class Field, class Gravity = AnyGravity>
 struct TranslationalRhs {
   DynamicsModel model;
   Field field;
@@ -36,8 +38,8 @@ struct TranslationalRhs {
   EGLIDER_HD TranslationalState operator()(double t_s, const TranslationalState& s) const {
     const Vec3 r = position_m(s);
     const Vec3 v = velocity_m_s(s);
-    const Vec3 a =
-        force_acceleration_m_s2(model, field, t_s, r) + frame_acceleration(model.frame, t_s, r, v);
+    const Vec3 a = force_acceleration_m_s2<Gravity>(model, field, t_s, r) +
+                   frame_acceleration(model.frame, t_s, r, v);
     return make_translational_state(v, a);
   }
 

@@ -1,16 +1,26 @@
 #pragma once
-// Main-body gravity (study eqs. 13-14). GravityModel is plain data so that spherical harmonics or
-// a polyhedron can be added as further kinds without touching integrators or kernels.
+// Main-body gravity (study eqs. 13-17). GravityModel is plain data: a kind, GM, and what the
+// other kinds need (the harmonic coefficients, the body's rotation). Each kind has a tag type
+// whose static functions evaluate it in RIC at time t; kernels take the tag as a template
+// parameter so that each model is compiled into its own kernel, and the point mass keeps its code
+// (no rotation evaluated, no branch). AnyGravity branches on the kind at run time, for host
+// paths (nominal propagation, analyses). A further model adds a kind, a tag and one case each in
+// AnyGravity and in the engine's dispatch (run_sample.h, gpu_engine.cu).
+#include "kernels/physics/body_rotation.h"
 #include "kernels/physics/hd.h"
+#include "kernels/physics/orbit.h"
+#include "kernels/physics/spherical_harmonics.h"
 #include "kernels/physics/vec3.h"
 
 namespace eglider {
 
-enum class GravityModelKind : int { kPointMass = 0 };
+enum class GravityModelKind : int { kPointMass = 0, kSphericalHarmonics = 1 };
 
 struct GravityModel {
   GravityModelKind kind;
   double mu_m3_s2;
+  HarmonicCoefficients harmonics;  // kSphericalHarmonics: in the body-fixed frame
+  BodyRotation rotation;           // the body-fixed frame; unused by the point mass
 };
 
 EGLIDER_HD Vec3 point_mass_acceleration(double mu_m3_s2, Vec3 r) {
@@ -36,14 +46,70 @@ EGLIDER_HD double point_mass_potential(double mu_m3_s2, Vec3 r) {
   return -mu_m3_s2 / norm(r);
 }
 
-EGLIDER_HD Vec3 gravity_acceleration(const GravityModel& gravity, Vec3 r) {
-  return point_mass_acceleration(gravity.mu_m3_s2, r);
+struct PointMassGravity {
+  EGLIDER_HD static Vec3 acceleration(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return point_mass_acceleration(g.mu_m3_s2, r);
+  }
+  EGLIDER_HD static Mat3 gradient(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return point_mass_gradient(g.mu_m3_s2, r);
+  }
+  EGLIDER_HD static double potential(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return point_mass_potential(g.mu_m3_s2, r);
+  }
+};
+
+// The field is given in the body frame: r is rotated into it at t, the result back to RIC.
+struct SphericalHarmonicsGravity {
+  EGLIDER_HD static Vec3 acceleration(const GravityModel& g, const FrameModel& frame, double t_s,
+                                      Vec3 r) {
+    const Mat3 b = body_from_ric(g.rotation, frame.orbit, t_s);
+    return transpose_times(b, spherical_harmonic_acceleration(g.harmonics, b * r));
+  }
+  EGLIDER_HD static Mat3 gradient(const GravityModel& g, const FrameModel& frame, double t_s,
+                                  Vec3 r) {
+    const Mat3 b = body_from_ric(g.rotation, frame.orbit, t_s);
+    return transpose(b) * spherical_harmonic_gradient(g.harmonics, b * r) * b;
+  }
+  EGLIDER_HD static double potential(const GravityModel& g, const FrameModel& frame, double t_s,
+                                     Vec3 r) {
+    return spherical_harmonic_potential(g.harmonics,
+                                        body_from_ric(g.rotation, frame.orbit, t_s) * r);
+  }
+};
+
+struct AnyGravity {
+  EGLIDER_HD static Vec3 acceleration(const GravityModel& g, const FrameModel& frame, double t_s,
+                                      Vec3 r) {
+    if (g.kind == GravityModelKind::kSphericalHarmonics)
+      return SphericalHarmonicsGravity::acceleration(g, frame, t_s, r);
+    return PointMassGravity::acceleration(g, frame, t_s, r);
+  }
+  EGLIDER_HD static Mat3 gradient(const GravityModel& g, const FrameModel& frame, double t_s,
+                                  Vec3 r) {
+    if (g.kind == GravityModelKind::kSphericalHarmonics)
+      return SphericalHarmonicsGravity::gradient(g, frame, t_s, r);
+    return PointMassGravity::gradient(g, frame, t_s, r);
+  }
+  EGLIDER_HD static double potential(const GravityModel& g, const FrameModel& frame, double t_s,
+                                     Vec3 r) {
+    if (g.kind == GravityModelKind::kSphericalHarmonics)
+      return SphericalHarmonicsGravity::potential(g, frame, t_s, r);
+    return PointMassGravity::potential(g, frame, t_s, r);
+  }
+};
+
+// In RIC at time t, whatever the kind.
+EGLIDER_HD Vec3 gravity_acceleration(const GravityModel& gravity, const FrameModel& frame,
+                                     double t_s, Vec3 r) {
+  return AnyGravity::acceleration(gravity, frame, t_s, r);
 }
-EGLIDER_HD Mat3 gravity_gradient(const GravityModel& gravity, Vec3 r) {
-  return point_mass_gradient(gravity.mu_m3_s2, r);
+EGLIDER_HD Mat3 gravity_gradient(const GravityModel& gravity, const FrameModel& frame, double t_s,
+                                 Vec3 r) {
+  return AnyGravity::gradient(gravity, frame, t_s, r);
 }
-EGLIDER_HD double gravity_potential(const GravityModel& gravity, Vec3 r) {
-  return point_mass_potential(gravity.mu_m3_s2, r);
+EGLIDER_HD double gravity_potential(const GravityModel& gravity, const FrameModel& frame,
+                                    double t_s, Vec3 r) {
+  return AnyGravity::potential(gravity, frame, t_s, r);
 }
 
 }  // namespace eglider

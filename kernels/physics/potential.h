@@ -3,7 +3,9 @@
 // and the Jacobi integral. Convention: C = |v|^2 + 2 U is conserved; motion is confined to
 // 2 U(r) <= C. Valid for the CW frame with a constant SRP acceleration (no shadow), where the
 // dynamics are conservative; with a shadow model the SRP term is the local a_p . r, so grad U = 0
-// is still the force balance but C is not conserved across the shadow edge.
+// is still the force balance but C is not conserved across the shadow edge. A non-spherical,
+// rotating body is frozen at its t = 0 orientation: U is RIC-static only while the body turns
+// slowly over the motion considered (docs/gravity.md, "Validity").
 #include "kernels/physics/dynamics.h"
 
 namespace eglider {
@@ -13,7 +15,8 @@ EGLIDER_HD double effective_potential_m2_s2(const DynamicsModel& model, const Fi
                                             Vec3 r) {
   const double n = model.frame.orbit.mean_motion_rad_s;
   const Vec3 srp = srp_acceleration(model.srp, r, model.frame.orbit.semi_major_axis_m);
-  return gravity_potential(model.gravity, r) - 0.5 * n * n * (3.0 * r.x * r.x - r.z * r.z) +
+  return gravity_potential(model.gravity, model.frame, 0.0, r) -
+         0.5 * n * n * (3.0 * r.x * r.x - r.z * r.z) +
          model.charge_to_mass_C_kg * field.sample(r).potential_V - dot(srp, r);
 }
 
@@ -31,7 +34,7 @@ EGLIDER_HD Vec3 potential_gradient_m_s2(const DynamicsModel& model, const Field&
 template <class Field>
 EGLIDER_HD Mat3 potential_hessian_s2(const DynamicsModel& model, const Field& field, Vec3 r) {
   const double n = model.frame.orbit.mean_motion_rad_s;
-  const Mat3 g = gravity_gradient(model.gravity, r);
+  const Mat3 g = gravity_gradient(model.gravity, model.frame, 0.0, r);
   const Mat3 grad_e = field.sample_with_gradient(r).grad_e_V_m2;
   const double tidal[3] = {3.0 * n * n, 0.0, -n * n};
   Mat3 h{};

@@ -46,7 +46,7 @@ TEST_CASE("A reused Dopri5Sample gives simulate_sample's results bit for bit", "
   const GridField& grid = std::get<GridField>(field.sampler);
   const long long samples = 300;
   const DispersionPlan plan = make_dispersion_plan(settings, samples, 5);
-  Dopri5Sample<GridField> lane;
+  Dopri5Sample<GridField, PointMassGravity> lane;
   std::array<int, kSampleOutcomeCount> outcomes{};
   int mismatches = 0;
   for (long long i = 0; i < samples; ++i) {

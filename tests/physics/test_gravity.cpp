@@ -15,6 +15,7 @@ namespace {
 using test::report;
 
 constexpr double kMu = 0.0017;  // physics-notes.md reference case, m^3/s^2
+const FrameModel kNoFrame{};    // the point mass ignores the frame and the time
 
 const Vec3 kPoints[] = {{30.0, 0.0, 0.0},   {0.0, -14.5, 0.0},   {0.0, 0.0, 100.0},
                         {20.0, 10.0, 15.0}, {-18.0, 25.0, -7.0}, {1200.0, -3400.0, 777.0},
@@ -35,7 +36,7 @@ Eigen::Vector3d to_eigen(Vec3 v) {
 TEST_CASE("Point-mass acceleration is mu/r^2 toward the centre", "[gravity]") {
   const GravityModel gravity{GravityModelKind::kPointMass, kMu};
   for (const Vec3& r : kPoints) {
-    const Vec3 a = gravity_acceleration(gravity, r);
+    const Vec3 a = gravity_acceleration(gravity, kNoFrame, 0.0, r);
     const double rn = norm(r);
     INFO("r (" << r.x << ", " << r.y << ", " << r.z << ")");
     // Newton's law; a handful of roundings: 1e-14 relative.
@@ -43,7 +44,7 @@ TEST_CASE("Point-mass acceleration is mu/r^2 toward the centre", "[gravity]") {
     // Direction -r_hat: the cosine with -r is 1 to rounding.
     CHECK(dot(a, r) / (norm(a) * rn) == Approx(-1.0).epsilon(1e-14));
     // Potential -mu/r.
-    CHECK(gravity_potential(gravity, r) == Approx(-kMu / rn).epsilon(1e-15));
+    CHECK(gravity_potential(gravity, kNoFrame, 0.0, r) == Approx(-kMu / rn).epsilon(1e-15));
   }
 }
 
@@ -51,7 +52,7 @@ TEST_CASE("Point-mass gradient tensor matches finite differences", "[gravity]") 
   const GravityModel gravity{GravityModelKind::kPointMass, kMu};
   double worst = 0.0;
   for (const Vec3& r : kPoints) {
-    const Mat3 g = gravity_gradient(gravity, r);
+    const Mat3 g = gravity_gradient(gravity, kNoFrame, 0.0, r);
     const double rn = norm(r);
     const double scale = kMu / (rn * rn * rn);  // the tensor's eigenvalues are (2, -1, -1) scale
     // Central differences with h = 1e-5 r: truncation ~4 (h/r)^2 = 4e-10 of the scale (the
@@ -60,8 +61,9 @@ TEST_CASE("Point-mass gradient tensor matches finite differences", "[gravity]") 
     const double h = 1e-5 * rn;
     const Vec3 steps[3] = {{h, 0, 0}, {0, h, 0}, {0, 0, h}};
     for (int j = 0; j < 3; ++j) {
-      const Vec3 diff = (1.0 / (2.0 * h)) * (gravity_acceleration(gravity, r + steps[j]) -
-                                             gravity_acceleration(gravity, r - steps[j]));
+      const Vec3 diff =
+          (1.0 / (2.0 * h)) * (gravity_acceleration(gravity, kNoFrame, 0.0, r + steps[j]) -
+                               gravity_acceleration(gravity, kNoFrame, 0.0, r - steps[j]));
       const double column[3] = {diff.x, diff.y, diff.z};
       for (int i = 0; i < 3; ++i) {
         const double err = std::fabs(g.m[i][j] - column[i]) / scale;
@@ -85,7 +87,7 @@ TEST_CASE("Point-mass gradient eigenvalues are mu/r^3 (2, -1, -1)", "[gravity]")
   for (const Vec3& r : kPoints) {
     const double rn = norm(r);
     const double scale = kMu / (rn * rn * rn);
-    const Eigen::Matrix3d g = to_eigen(gravity_gradient(gravity, r));
+    const Eigen::Matrix3d g = to_eigen(gravity_gradient(gravity, kNoFrame, 0.0, r));
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(g);
     REQUIRE(eig.info() == Eigen::Success);
     const Eigen::Vector3d values = eig.eigenvalues() / scale;  // ascending

@@ -28,6 +28,10 @@ inline constexpr ChoiceTable<SyntheticGridChoice, 2> kSyntheticGridChoices{
 inline constexpr ChoiceTable<IntegratorChoice, 2> kIntegratorChoices{
     {{"rk4", IntegratorChoice::kRk4}, {"dopri5", IntegratorChoice::kDopri5}}};
 
+inline constexpr ChoiceTable<GravityChoice, 2> kGravityChoices{
+    {{"point", GravityChoice::kPoint},
+     {"spherical_harmonics", GravityChoice::kSphericalHarmonics}}};
+
 inline constexpr ChoiceTable<CampaignKind, 2> kCampaignKindChoices{
     {{"dispersion", CampaignKind::kDispersion}, {"basin", CampaignKind::kBasin}}};
 inline constexpr ChoiceTable<BasinPlane, 3> kBasinPlaneChoices{

@@ -39,7 +39,13 @@ const std::vector<KeySpec> kCampaignKeys{
 const std::vector<KeySpec> kBodyKeys{
     {"mu", "gravitational parameter, m^3/s^2"},
     {"radius", "body radius, m"},
-    {"gravity", "gravity model"},
+    {"gravity", "point or spherical_harmonics"},
+    {"gravity_file", "spherical-harmonics coefficient file (eglider text or ICGEM .gfc)"},
+    {"spin_axis_ra_deg", "right ascension of the spin axis (ICRF), deg"},
+    {"spin_axis_dec_deg", "declination of the spin axis (ICRF), deg"},
+    {"prime_meridian_deg", "prime meridian W0 at rotation_epoch_jd, deg"},
+    {"rotation_rate_deg_per_day", "rotation rate W_dot, deg/day"},
+    {"rotation_epoch_jd", "epoch of W0, Julian date"},
 };
 const std::vector<KeySpec> kOrbitKeys{
     {"model", "cw or full"},
@@ -47,6 +53,7 @@ const std::vector<KeySpec> kOrbitKeys{
     {"eccentricity", "heliocentric eccentricity"},
     {"period_days", "heliocentric orbit period, days"},
     {"true_anomaly0_deg", "initial true anomaly, deg"},
+    {"epoch_jd", "the campaign's t = 0, Julian date"},
 };
 const std::vector<KeySpec> kSpacecraftKeys{
     {"mass", "spacecraft mass, kg"},
@@ -177,15 +184,58 @@ CampaignSection parse_campaign(const TomlTableReader& r) {
   return c;
 }
 
+std::string resolve_relative_to(const std::string& campaign_path, const std::string& file) {
+  const std::filesystem::path path(file);
+  if (path.is_absolute())
+    return file;
+  return (std::filesystem::path(campaign_path).parent_path() / path).lexically_normal().string();
+}
+
+// Table 2 of the study: spin axis at the ICRF pole, W0 = 0, 1 deg/day at JD 2451545.
+constexpr double kJ2000_jd = 2451545.0;
+
+BodyRotationSection parse_rotation(const TomlTableReader& r) {
+  BodyRotationSection rot;
+  rot.spin_axis_ra_deg = r.number_or("spin_axis_ra_deg", 0.0);
+  rot.spin_axis_dec_deg = r.number_or("spin_axis_dec_deg", 90.0);
+  r.check(rot.spin_axis_dec_deg >= -90.0 && rot.spin_axis_dec_deg <= 90.0, "spin_axis_dec_deg",
+          rot.spin_axis_dec_deg, "must be >= -90 and <= 90 deg");
+  rot.prime_meridian_deg = r.number_or("prime_meridian_deg", 0.0);
+  rot.rate_deg_per_day = r.number_or("rotation_rate_deg_per_day", 1.0);
+  rot.epoch_jd = r.number_or("rotation_epoch_jd", kJ2000_jd);
+  return rot;
+}
+
 BodySection parse_body(const TomlTableReader& r) {
   BodySection b;
-  b.mu_m3_s2 = r.required_number("mu");
-  check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
+  b.gravity = read_choice(r, "gravity", kGravityChoices, GravityChoice::kPoint);
+  const bool harmonics = b.gravity == GravityChoice::kSphericalHarmonics;
+  if (harmonics && !r.has("gravity_file"))
+    r.fail_missing("gravity_file", "needed for body.gravity = \"spherical_harmonics\"");
+  if (!harmonics && r.has("gravity_file"))
+    r.fail("gravity_file", "only valid with body.gravity = \"spherical_harmonics\"");
+  if (harmonics) {
+    const std::string file = r.required_string("gravity_file");
+    if (file.empty())
+      r.fail("gravity_file", "must name a coefficient file");
+    b.gravity_file = resolve_relative_to(r.source(), file);
+    b.harmonics =
+        std::make_shared<const HarmonicCoefficientSet>(load_harmonic_coefficients(b.gravity_file));
+    b.mu_m3_s2 = b.harmonics->gm_m3_s2;
+    // GM comes from the file; a body.mu beside it must say the same.
+    if (const std::optional<double> mu = r.number("mu")) {
+      r.check(std::abs(*mu - b.mu_m3_s2) <= 1e-12 * b.mu_m3_s2, "mu", *mu,
+              fmt::format("differs from the GM of {} ({} m^3/s^2); leave body.mu out with "
+                          "spherical harmonics",
+                          b.gravity_file, b.mu_m3_s2));
+    }
+  } else {
+    b.mu_m3_s2 = r.required_number("mu");
+    check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
+  }
   b.radius_m = r.required_number("radius");
   check_positive(r, "radius", b.radius_m, "m");
-  // Only point-mass gravity exists so far; the key is there so that files name their model.
-  r.choice("gravity", {"point"});
-  b.gravity = "point";
+  b.rotation = parse_rotation(r);
   return b;
 }
 
@@ -206,6 +256,7 @@ OrbitSection parse_orbit(const TomlTableReader& r) {
   if (o.period_days)
     check_positive(r, "period_days", *o.period_days, "days");
   o.true_anomaly0_deg = r.number_or("true_anomaly0_deg", 0.0);
+  o.epoch_jd = r.number_or("epoch_jd", kJ2000_jd);
   return o;
 }
 
@@ -271,13 +322,6 @@ void check_source_key(const TomlTableReader& r, std::string_view key, FieldSourc
     r.fail(key, fmt::format("only valid with field.source = \"{}\" (field.source is \"{}\")",
                             needed_name, choice_name(kFieldSourceChoices, source)));
   }
-}
-
-std::string resolve_relative_to(const std::string& campaign_path, const std::string& file) {
-  const std::filesystem::path path(file);
-  if (path.is_absolute())
-    return file;
-  return (std::filesystem::path(campaign_path).parent_path() / path).lexically_normal().string();
 }
 
 nlohmann::json toml_to_json(const toml::node& node) {
@@ -530,6 +574,8 @@ std::vector<InputFile> campaign_input_files(const CampaignSettings& settings) {
     inputs.push_back({"campaign file", settings.source_path});
   if (settings.field.source == FieldSourceChoice::kFile)
     inputs.push_back({"field file", settings.field.file});
+  if (settings.body.gravity == GravityChoice::kSphericalHarmonics)
+    inputs.push_back({"gravity coefficient file", settings.body.gravity_file});
   return inputs;
 }
 

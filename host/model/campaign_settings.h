@@ -2,11 +2,14 @@
 // The campaign file, resolved: every key with its value (defaults filled in), SI units.
 // docs/campaign-format.md documents each key; campaign_loader.cpp validates them.
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "host/model/harmonic_coefficients.h"
 
 namespace eglider {
 
@@ -20,6 +23,7 @@ enum class SyntheticGridChoice { kStudy, kFull };
 enum class IntegratorChoice { kRk4, kDopri5 };
 enum class CampaignKind { kDispersion, kBasin };
 enum class BasinPlane { kXy, kXz, kYz };
+enum class GravityChoice { kPoint, kSphericalHarmonics };
 
 struct CampaignSection {
   std::string name;
@@ -30,10 +34,23 @@ struct CampaignSection {
   BackendChoice backend;
 };
 
+// The body's rotational elements (study Table 2, IAU style; docs/physics.md "The rotating body").
+struct BodyRotationSection {
+  double spin_axis_ra_deg;
+  double spin_axis_dec_deg;
+  double prime_meridian_deg;  // W0 at epoch_jd
+  double rate_deg_per_day;    // W_dot
+  double epoch_jd;            // the epoch of W0
+};
+
 struct BodySection {
-  double mu_m3_s2;
+  double mu_m3_s2;  // with spherical harmonics: the coefficient file's GM
   double radius_m;
-  std::string gravity;  // "point"
+  GravityChoice gravity;
+  std::string gravity_file;  // spherical_harmonics: resolved relative to the campaign file
+  // spherical_harmonics: the file's coefficients (shared: settings are copied, the data are not).
+  std::shared_ptr<const HarmonicCoefficientSet> harmonics;
+  BodyRotationSection rotation;
 };
 
 struct OrbitSection {
@@ -42,6 +59,7 @@ struct OrbitSection {
   double eccentricity;
   std::optional<double> period_days;  // N from the period when given, else Kepler's third law
   double true_anomaly0_deg;
+  double epoch_jd;  // the campaign's t = 0 (Julian date, TDB)
 };
 
 struct SpacecraftSection {

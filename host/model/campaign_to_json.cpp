@@ -78,8 +78,22 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
                       {"samples", s.campaign.samples},
                       {"seed", s.campaign.seed},
                       {"backend", choice_name(kBackendChoices, s.campaign.backend)}};
-  json["body"] = {
-      {"mu", s.body.mu_m3_s2}, {"radius", s.body.radius_m}, {"gravity", s.body.gravity}};
+  json["body"] = {{"mu", s.body.mu_m3_s2},
+                  {"radius", s.body.radius_m},
+                  {"gravity", choice_name(kGravityChoices, s.body.gravity)}};
+  // The rotation matters only for a field that turns with the body: a point mass leaves it out.
+  if (s.body.gravity == GravityChoice::kSphericalHarmonics) {
+    const BodyRotationSection& rot = s.body.rotation;
+    const HarmonicCoefficientSet& h = *s.body.harmonics;
+    json["body"]["gravity_file"] = s.body.gravity_file;
+    json["body"]["gravity_degree"] = h.degree;
+    json["body"]["reference_radius_m"] = h.reference_radius_m;
+    json["body"]["spin_axis_ra_deg"] = rot.spin_axis_ra_deg;
+    json["body"]["spin_axis_dec_deg"] = rot.spin_axis_dec_deg;
+    json["body"]["prime_meridian_deg"] = rot.prime_meridian_deg;
+    json["body"]["rotation_rate_deg_per_day"] = rot.rate_deg_per_day;
+    json["body"]["rotation_epoch_jd"] = rot.epoch_jd;
+  }
   // period_days null: the mean motion comes from Kepler's third law.
   json["orbit"] = {{"model", choice_name(kOrbitModelChoices, s.orbit.model)},
                    {"semi_major_axis_au", s.orbit.semi_major_axis_au},
@@ -87,6 +101,8 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
                    {"period_days", s.orbit.period_days ? nlohmann::json(*s.orbit.period_days)
                                                        : nlohmann::json(nullptr)},
                    {"true_anomaly0_deg", s.orbit.true_anomaly0_deg}};
+  if (s.body.gravity == GravityChoice::kSphericalHarmonics)
+    json["orbit"]["epoch_jd"] = s.orbit.epoch_jd;
   json["spacecraft"] = {{"mass", s.spacecraft.mass_kg},
                         {"radius", s.spacecraft.radius_m},
                         {"charge", s.spacecraft.charge_C},

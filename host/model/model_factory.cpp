@@ -21,12 +21,25 @@ HeliocentricOrbit make_heliocentric_orbit(const OrbitSection& orbit) {
           mean_from_true_anomaly(theta0, orbit.eccentricity)};
 }
 
+GravityModel make_gravity_model(const CampaignSettings& s) {
+  GravityModel gravity{GravityModelKind::kPointMass, s.body.mu_m3_s2, {}, {}};
+  if (s.body.gravity == GravityChoice::kPoint)
+    return gravity;  // the rotation stays zero: a point mass never evaluates it
+  gravity.kind = GravityModelKind::kSphericalHarmonics;
+  gravity.harmonics = s.body.harmonics->view();
+  const BodyRotationSection& rot = s.body.rotation;
+  gravity.rotation =
+      make_body_rotation(rot.spin_axis_ra_deg, rot.spin_axis_dec_deg, rot.prime_meridian_deg,
+                         rot.rate_deg_per_day, s.orbit.epoch_jd - rot.epoch_jd);
+  return gravity;
+}
+
 DynamicsModel make_dynamics_model(const CampaignSettings& s) {
   DynamicsModel model{};
   model.frame.kind = s.orbit.model == OrbitModelChoice::kCw ? FrameModelKind::kClohessyWiltshire
                                                             : FrameModelKind::kFullEccentric;
   model.frame.orbit = make_heliocentric_orbit(s.orbit);
-  model.gravity = {GravityModelKind::kPointMass, s.body.mu_m3_s2};
+  model.gravity = make_gravity_model(s);
 
   const OpticalCoefficients optical{s.spacecraft.c_abs, s.spacecraft.c_spec, s.spacecraft.c_diff};
   model.srp.enabled = s.spacecraft.srp == SrpChoice::kCannonball;

@@ -18,6 +18,8 @@ struct CampaignField {
 };
 
 HeliocentricOrbit make_heliocentric_orbit(const OrbitSection& orbit);
+// Spherical harmonics point into settings.body.harmonics: keep the settings while the model lives.
+GravityModel make_gravity_model(const CampaignSettings& settings);
 DynamicsModel make_dynamics_model(const CampaignSettings& settings);
 PropagationSettings make_propagation_settings(const CampaignSettings& settings);
 // Loads the field file or generates the synthetic model on its grid; InputError on bad input.

@@ -135,7 +135,8 @@ TEST_CASE("invalid choices", "[campaign]") {
       {with_appended("[orbit]\nmodel = \"kepler\"\n"),
        "bad.toml:15: orbit.model: must be one of \"cw\", \"full\" (got \"kepler\")"},
       {with_line(3, "radius = 14.0\ngravity = \"pines\""),
-       "bad.toml:4: body.gravity: must be \"point\" (got \"pines\")"},
+       "bad.toml:4: body.gravity: must be one of \"point\", \"spherical_harmonics\" (got "
+       "\"pines\")"},
       {with_appended("[sun]\nshadow = \"umbra\"\n"),
        "bad.toml:15: sun.shadow: must be one of \"none\", \"cylindrical\", \"conical\" (got "
        "\"umbra\")"},

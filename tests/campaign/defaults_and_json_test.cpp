@@ -26,7 +26,7 @@ TEST_CASE("defaults fill every key the file leaves out", "[campaign]") {
   CHECK(s.campaign.seed == 1);
   CHECK(s.campaign.backend == BackendChoice::kAuto);
   CHECK(s.body.radius_m == 14.0);  // TOML integers are accepted for numbers
-  CHECK(s.body.gravity == "point");
+  CHECK(s.body.gravity == GravityChoice::kPoint);
   CHECK(s.orbit.model == OrbitModelChoice::kCw);
   CHECK(s.orbit.semi_major_axis_au == 1.0);
   CHECK(s.orbit.eccentricity == 0.0);

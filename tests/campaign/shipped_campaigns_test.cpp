@@ -46,7 +46,7 @@ TEST_CASE("reference campaign resolves to the study's Tables 1-2", "[campaign]")
   CHECK(s.campaign.name == "reference");
   CHECK(s.body.mu_m3_s2 == 0.0017);
   CHECK(s.body.radius_m == 14.0);
-  CHECK(s.body.gravity == "point");
+  CHECK(s.body.gravity == GravityChoice::kPoint);
   CHECK(s.orbit.model == OrbitModelChoice::kCw);
   CHECK(s.orbit.semi_major_axis_au == 1.0);
   CHECK(s.orbit.eccentricity == 0.0);

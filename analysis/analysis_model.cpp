@@ -1,5 +1,7 @@
 #include "analysis/analysis_model.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "host/base/errors.h"
@@ -25,9 +27,25 @@ AnalysisModel make_analysis_model(const CampaignSettings& settings) {
   return make_analysis_model(settings, make_campaign_field(settings));
 }
 
+std::string gravity_model_note(const CampaignSettings& settings) {
+  if (settings.body.gravity == GravityChoice::kPoint)
+    return "point mass";
+  const HarmonicCoefficientSet& h = *settings.body.harmonics;
+  const double rate = std::fabs(settings.body.rotation.rate_deg_per_day);
+  const std::string period =
+      rate > 0.0 ? fmt::format("{:.6g} days", 360.0 / rate) : std::string("infinite (W_dot = 0)");
+  return fmt::format(
+      "spherical harmonics of degree {} ({}), the body frozen at its t = 0 (epoch JD {}) "
+      "orientation; rotation period {}: the RIC-static analysis holds only while the body turns "
+      "little over the motion considered (compare with the local orbital or hover period, "
+      "docs/gravity.md)",
+      h.degree, settings.body.gravity_file, settings.orbit.epoch_jd, period);
+}
+
 AnalysisModel make_analysis_model(const CampaignSettings& settings, const CampaignField& field) {
   require_circular_orbit(settings);
-  AnalysisModel model{make_dynamics_model(settings), field, settings.body.radius_m};
+  AnalysisModel model{make_dynamics_model(settings), field, settings.body.radius_m,
+                      gravity_model_note(settings)};
   // With e = 0 the full model's frame terms are the CW terms; U is written for CW.
   model.dynamics.frame.kind = FrameModelKind::kClohessyWiltshire;
   return model;

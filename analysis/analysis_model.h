@@ -22,7 +22,14 @@ struct AnalysisModel {
   DynamicsModel dynamics;  // charge_to_mass_C_kg is the campaign's; analyses override it
   CampaignField field;
   double body_radius_m;
+  // What gravity the analysis evaluates, for every output: "point mass", or the harmonics with
+  // the body frozen at its t = 0 orientation and when that holds (gravity_model_note).
+  std::string gravity;
 };
+
+// "point mass", or for spherical harmonics the file, degree, the frozen t = 0 orientation, the
+// rotation period and the validity condition (docs/gravity.md, "Validity").
+std::string gravity_model_note(const CampaignSettings& settings);
 
 // Refuses (InputError) an eccentric orbit: U exists only in the autonomous CW frame. The full
 // model with e = 0 is the CW model and is accepted.

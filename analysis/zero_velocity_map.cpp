@@ -160,8 +160,15 @@ ZeroVelocityMap compute_zero_velocity_map(const AnalysisModel& model, double cha
   map.axis1_m = axis_coordinates_m(e[2], e[3], settings.rows);
   const DynamicsModel dynamics = with_charge_to_mass(model.dynamics, charge_to_mass_C_kg);
 
+  map.gravity = model.gravity;
   std::string gpu_name;
-  const bool gpu = use_gpu_backend(settings.backend, &gpu_name);
+  // The GPU map kernel is compiled for the point mass only: harmonics are mapped on the CPU.
+  const bool point_mass = model.dynamics.gravity.kind == GravityModelKind::kPointMass;
+  if (!point_mass && settings.backend == BackendChoice::kGpu)
+    throw InputError(
+        "--backend gpu: the GPU zero-velocity map supports point-mass gravity only "
+        "(body.gravity = \"point\"); use --backend cpu or auto");
+  const bool gpu = point_mass && use_gpu_backend(settings.backend, &gpu_name);
   const auto start = std::chrono::steady_clock::now();
   if (gpu) {
     evaluate_gpu(model, dynamics, &map);

@@ -59,6 +59,7 @@ struct ZeroVelocityMap {
   std::vector<unsigned char> flags;     // MapPixelFlag, [row][column]
   double min_potential_m2_s2;           // over the pixels outside the body (NaN if none)
   double max_potential_m2_s2;
+  std::string gravity;                     // AnalysisModel::gravity
   std::string backend;                     // "cpu" or "gpu"
   std::string device;                      // the GPU's name, or "CPU, N threads"
   double runtime_s;                        // the whole map evaluation, transfers included

@@ -76,6 +76,7 @@ nlohmann::ordered_json equilibria_json(const EquilibriaReport& report) {
   j["campaign"] = {{"name", settings.campaign.name}, {"source", settings.source_path}};
   j["field"] = describe_field(settings.field, report.model.field.data.get());
   j["convention"] = kPotentialConvention;
+  j["gravity"] = report.model.gravity;
   j["region"] = report.region_m;
   j["qm"] = report.charge_to_mass_C_kg;
   j["units"] = {{"position", "m (RIC)"},
@@ -130,6 +131,7 @@ void write_equilibria_file(const std::string& path, const EquilibriaReport& repo
 
     h5::Handle g = h5::create_group(file, "equilibria");
     h5::write_string_attribute(g, "convention", kPotentialConvention);
+    h5::write_string_attribute(g, "gravity", report.model.gravity);
     h5::write_double_vector_attribute(g, "region_m",
                                       {report.region_m.begin(), report.region_m.end()});
     h5::write_double_vector_attribute(g, "searched_charge_to_mass_C_kg",

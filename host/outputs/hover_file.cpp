@@ -101,6 +101,7 @@ nlohmann::ordered_json hover_json(const HoverReport& r) {
   json["field"] = describe_field(r.settings.field, r.model.field.data.get());
   json["frame"] = "RIC (+x radial away from the Sun, +y along-track, +z orbit normal)";
   json["potential_convention"] = kPotentialConvention;
+  json["gravity"] = r.model.gravity;
   json["hover_condition"] = kHoverCondition;
   json["model"] = {{"mean_motion_rad_s", d.frame.orbit.mean_motion_rad_s},
                    {"srp_acceleration_m_s2", srp_at_body_m_s2(d)},
@@ -169,7 +170,8 @@ void print_hover_tables(std::ostream& out, const HoverReport& r) {
       << fmt::format("model     N = {:.6g} rad/s, a_p = {:.6g} m/s^2, mu = {:.6g} m^3/s^2\n",
                      d.frame.orbit.mean_motion_rad_s, srp_at_body_m_s2(d), d.gravity.mu_m3_s2)
       << "hover     " << kHoverCondition << '\n'
-      << "U         " << kPotentialConvention << '\n';
+      << "U         " << kPotentialConvention << '\n'
+      << "gravity   " << r.model.gravity << '\n';
   print_ranges(out, r.rows);
   out << fmt::format("{:>10} {:>13} {:>12} {:>13} {:>8}  {:<22} {}\n", "x [m]", "Q/M [C/kg]",
                      "E_x [V/m]", "d2U/dx2 [s-2]", "1-D", "3-D class", "modes");
@@ -323,6 +325,7 @@ void write_file(const std::string& path, const HoverReport& r) {
   h5::write_double_attribute(file, "field_synthetic", field_json.value("synthetic", false));
   h5::write_string_attribute(file, "field", field_json.dump());
   h5::write_string_attribute(file, "potential_convention", kPotentialConvention);
+  h5::write_string_attribute(file, "gravity", r.model.gravity);
   h5::write_string_attribute(file, "frame", "RIC");
 
   h5::Handle campaign = h5::create_group(file, "campaign");

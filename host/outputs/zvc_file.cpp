@@ -17,6 +17,7 @@ void write_map_group(hid_t file, const ZeroVelocityMap& map) {
   h5::write_double_vector_attribute(group, "extent_m", {map.extent_m.begin(), map.extent_m.end()});
   h5::write_double_attribute(group, "charge_to_mass_C_kg", map.charge_to_mass_C_kg);
   h5::write_string_attribute(group, "convention", kPotentialConvention);
+  h5::write_string_attribute(group, "gravity", map.gravity);
   h5::write_string_attribute(group, "units",
                              "U_m2_s2 and jacobi_C_m2_s2: m2 s-2; positions and axes: m (RIC)");
   h5::write_string_attribute(group, "layout",

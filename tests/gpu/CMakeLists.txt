@@ -1,8 +1,9 @@
 # GPU tests exit 77 (skipped) on machines without a CUDA device, such as CI.
 add_executable(gpu_tests gpu_main.cpp test_gpu_propagate.cpp test_gpu_field.cpp test_gpu_engine.cpp
                          test_gpu_dispersion.cpp test_gpu_basin.cpp
-                         test_gpu_potential_map.cpp)
+                         test_gpu_potential_map.cpp test_gpu_harmonics.cpp)
 target_link_libraries(gpu_tests PRIVATE Catch2::Catch2 eglider_outputs eglider_test_support)
+target_compile_definitions(gpu_tests PRIVATE EGLIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME gpu_tests COMMAND gpu_tests)
 set_tests_properties(gpu_tests PROPERTIES SKIP_RETURN_CODE 77 LABELS gpu)
 

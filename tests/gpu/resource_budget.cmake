@@ -43,10 +43,11 @@ foreach(line IN LISTS lines)
     set(kernel "")
   endif()
 endforeach()
-# Per integrator (RK4, dopri5) and field (none, uniform, cell-cached texture), the refilling
-# dopri5 kernel per field, and draw_kernel.
-if(checked LESS 10)
-  message(FATAL_ERROR "resource budget: found ${checked} of the 10 engine kernels in ${REPORT}")
+# Per gravity model (point mass, spherical harmonics): per integrator (RK4, dopri5) and field
+# (none, uniform, cell-cached texture), and the refilling dopri5 kernel per field; and
+# draw_kernel: 2 x 9 + 1.
+if(checked LESS 19)
+  message(FATAL_ERROR "resource budget: found ${checked} of the 19 engine kernels in ${REPORT}")
 endif()
 if(tuning_variants LESS 4)
   message(FATAL_ERROR "resource budget: found ${tuning_variants} of the 4 register-capped variants in ${REPORT}")

@@ -23,6 +23,9 @@ struct AnalysisModel {
   CampaignField field;
   double body_radius_m;
   double spacecraft_radius_m;  // the campaign's; a sweep's radius changes only the SRP area
+  // What gravity the analysis evaluates, for every output: "point mass", or the harmonics with
+  // the body frozen at its t = 0 orientation and when that holds (gravity_model_note).
+  std::string gravity;
 };
 
 // The propagators' impact sphere: closer than this the spacecraft's surface touches the body, so
@@ -31,6 +34,10 @@ struct AnalysisModel {
 inline double impact_radius_m(const AnalysisModel& model) {
   return model.body_radius_m + model.spacecraft_radius_m;
 }
+
+// "point mass", or for spherical harmonics the file, degree, the frozen t = 0 orientation, the
+// rotation period and the validity condition (docs/gravity.md, "Validity").
+std::string gravity_model_note(const CampaignSettings& settings);
 
 // Refuses (InputError) an eccentric orbit: U exists only in the autonomous CW frame. The full
 // model with e = 0 is the CW model and is accepted.

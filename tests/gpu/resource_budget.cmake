@@ -9,6 +9,12 @@
 set(budget_sample_kernel_registers 255)
 set(budget_sample_kernel_stack_bytes 48)
 set(budget_draw_kernel_registers 96)
+# The spherical-harmonics kernels (sample_kernel<..., SphericalHarmonicsGravity, ...>) are new and
+# not tuned yet: the dopri5 stages plus the harmonic sums exceed 255 registers, so they spill
+# (measured with nvcc 13, sm_90: up to 288 bytes of stack and 554 bytes of spill stores). They are
+# held to a stack budget of their own and their spills are reported, not failed.
+set(budget_harmonics_kernel_registers 255)
+set(budget_harmonics_kernel_stack_bytes 384)
 set(budget_draw_kernel_stack_bytes 96)
 # The tricubic-phi kernels (campaigns with field.interpolation = "tricubic-phi", basin maps by
 # default) read 64 FP64 nodes per right-hand side: dopri5's live stages then spill (224 to
@@ -27,6 +33,8 @@ foreach(line IN LISTS lines)
     set(kernel "")
     if(name MATCHES "sample_kernel.*ELi[34]E")
       math(EXPR tuning_variants "${tuning_variants} + 1")
+    elseif(name MATCHES "(sample_kernel|refill_kernel).*SphericalHarmonicsGravity")
+      set(kernel harmonics_kernel)
     elseif(name MATCHES "TricubicGridField")
       set(kernel tricubic_kernel)
     elseif(name MATCHES "sample_kernel|refill_kernel")
@@ -38,8 +46,8 @@ foreach(line IN LISTS lines)
     if(CMAKE_MATCH_1 GREATER budget_${kernel}_stack_bytes)
       list(APPEND failures "${kernel}: ${CMAKE_MATCH_1} bytes stack frame (budget ${budget_${kernel}_stack_bytes}) in ${name}")
     endif()
-    if(kernel STREQUAL "tricubic_kernel")
-      message(STATUS "tricubic_kernel: ${CMAKE_MATCH_2} bytes of spill stores in ${name}")
+    if(kernel STREQUAL "tricubic_kernel" OR kernel STREQUAL "harmonics_kernel")
+      message(STATUS "${kernel}: ${CMAKE_MATCH_1} bytes stack, ${CMAKE_MATCH_2} bytes spill stores in ${name}")
     elseif(CMAKE_MATCH_2 GREATER 0 OR CMAKE_MATCH_3 GREATER 0)
       list(APPEND failures "${kernel}: spills (${CMAKE_MATCH_2} bytes stored, ${CMAKE_MATCH_3} loaded) in ${name}")
     endif()
@@ -52,10 +60,11 @@ foreach(line IN LISTS lines)
     set(kernel "")
   endif()
 endforeach()
-# Per integrator (RK4, dopri5) and field (none, uniform, cell-cached texture, tricubic-phi over
-# FP64 global memory), the refilling dopri5 kernel per field, and draw_kernel.
-if(checked LESS 13)
-  message(FATAL_ERROR "resource budget: found ${checked} of the 13 engine kernels in ${REPORT}")
+# Per gravity model (point mass, spherical harmonics): per integrator (RK4, dopri5) and field
+# (none, uniform, cell-cached texture, tricubic-phi over FP64 global memory), and the refilling
+# dopri5 kernel per field; and draw_kernel: 2 x 12 + 1.
+if(checked LESS 25)
+  message(FATAL_ERROR "resource budget: found ${checked} of the 25 engine kernels in ${REPORT}")
 endif()
 if(tuning_variants LESS 4)
   message(FATAL_ERROR "resource budget: found ${tuning_variants} of the 4 register-capped variants in ${REPORT}")

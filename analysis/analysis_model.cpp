@@ -1,5 +1,7 @@
 #include "analysis/analysis_model.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "host/base/errors.h"
@@ -25,9 +27,30 @@ AnalysisModel make_analysis_model(const CampaignSettings& settings) {
   return make_analysis_model(settings, make_campaign_field(settings));
 }
 
+std::string gravity_model_note(const CampaignSettings& settings) {
+  if (settings.body.gravity == GravityChoice::kPoint)
+    return "point mass";
+  if (settings.body.gravity == GravityChoice::kPolyhedron)
+    return fmt::format(
+        "constant-density polyhedron ({}, {:.6g} kg/m^3), the shape fixed in RIC (its body frame "
+        "is RIC at t = 0; docs/gravity.md)",
+        settings.body.shape_file, settings.body.density_kg_m3);
+  const HarmonicCoefficientSet& h = *settings.body.harmonics;
+  const double rate = std::fabs(settings.body.rotation.rate_deg_per_day);
+  const std::string period =
+      rate > 0.0 ? fmt::format("{:.6g} days", 360.0 / rate) : std::string("infinite (W_dot = 0)");
+  return fmt::format(
+      "spherical harmonics of degree {} ({}), the body frozen at its t = 0 (epoch JD {}) "
+      "orientation; rotation period {}: the RIC-static analysis holds only while the body turns "
+      "little over the motion considered (compare with the local orbital or hover period, "
+      "docs/gravity.md)",
+      h.degree, settings.body.gravity_file, settings.orbit.epoch_jd, period);
+}
+
 AnalysisModel make_analysis_model(const CampaignSettings& settings, const CampaignField& field) {
   require_circular_orbit(settings);
-  AnalysisModel model{make_dynamics_model(settings), field, settings.body.radius_m};
+  AnalysisModel model{make_dynamics_model(settings), field, settings.body.radius_m,
+                      settings.spacecraft.radius_m, gravity_model_note(settings)};
   // With e = 0 the full model's frame terms are the CW terms; U is written for CW.
   model.dynamics.frame.kind = FrameModelKind::kClohessyWiltshire;
   return model;
@@ -55,10 +78,10 @@ PotentialPoint evaluate_potential(const AnalysisModel& model, double charge_to_m
 }
 
 std::array<double, 6> default_analysis_region_m(const AnalysisModel& model) {
-  const auto* grid = std::get_if<GridField>(&model.field.sampler);
+  const GridGeometry* grid = sampler_grid(model.field.sampler);
   if (!grid)
     return {-300.0, 300.0, -300.0, 300.0, -300.0, 300.0};
-  const GridGeometry& g = grid->geometry;
+  const GridGeometry& g = *grid;
   const Vec3 low = g.grid_origin_m - g.body_center_grid_m;
   const double h[3] = {g.spacing_m.x, g.spacing_m.y, g.spacing_m.z};
   const double lo[3] = {low.x, low.y, low.z};

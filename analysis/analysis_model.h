@@ -22,7 +22,30 @@ struct AnalysisModel {
   DynamicsModel dynamics;  // charge_to_mass_C_kg is the campaign's; analyses override it
   CampaignField field;
   double body_radius_m;
+  double spacecraft_radius_m;  // the campaign's; a sweep's radius changes only the SRP area
+  // What gravity the analysis evaluates, for every output: "point mass", or the harmonics with
+  // the body frozen at its t = 0 orientation and when that holds (gravity_model_note).
+  std::string gravity;
 };
+
+// The propagators' impact sphere: closer than this the spacecraft's surface touches the body, so
+// the analyses mask it as "inside the body" (altitudes stay |r| - body radius, the centre's height
+// above the surface, as in every output).
+inline double impact_radius_m(const AnalysisModel& model) {
+  return model.body_radius_m + model.spacecraft_radius_m;
+}
+// Outside the propagators' impact surface: |r| > R_body + R_sc, or for a polyhedron the signed
+// distance to the shape > R_sc (altitudes above a shape are that signed distance).
+inline bool outside_impact_surface(const AnalysisModel& model, Vec3 r) {
+  if (model.dynamics.gravity.kind == GravityModelKind::kPolyhedron)
+    return surface_altitude_m(model.dynamics.gravity, model.body_radius_m, r) >
+           model.spacecraft_radius_m;
+  return norm(r) > impact_radius_m(model);
+}
+
+// "point mass", or for spherical harmonics the file, degree, the frozen t = 0 orientation, the
+// rotation period and the validity condition (docs/gravity.md, "Validity").
+std::string gravity_model_note(const CampaignSettings& settings);
 
 // Refuses (InputError) an eccentric orbit: U exists only in the autonomous CW frame. The full
 // model with e = 0 is the CW model and is accepted.

@@ -36,6 +36,9 @@ MirrorSymmetry mirror_symmetry(const UniformField& f) {
 MirrorSymmetry mirror_symmetry(const GridField& f) {
   return {mirrors_y(f.geometry.symmetry), mirrors_z(f.geometry.symmetry)};
 }
+MirrorSymmetry mirror_symmetry(const TricubicGridField& f) {
+  return {mirrors_y(f.geometry.symmetry), mirrors_z(f.geometry.symmetry)};
+}
 
 template <class Field>
 class Search {
@@ -67,8 +70,10 @@ class Search {
   bool admissible(Vec3 r) const {
     const auto& b = settings_.region_m;
     return r.x >= b[0] && r.x <= b[1] && r.y >= b[2] && r.y <= b[3] && r.z >= b[4] && r.z <= b[5] &&
-           surface_altitude_m(dynamics_.gravity, model_.body_radius_m, r) > 0.0 &&
-           field_.sample(r).inside_domain;
+           outside_impact_surface(model_, r) &&
+           // With Q/M = 0 the field does not enter U, so its domain does not bound the search
+           // (the study's Q = 0 point, 177 m down the dark axis, lies beyond its 112 m grid).
+           (dynamics_.charge_to_mass_C_kg == 0.0 || field_.sample(r).inside_domain);
   }
 
   Vec3 gradient(Vec3 r) const { return potential_gradient_m_s2(dynamics_, field_, r); }

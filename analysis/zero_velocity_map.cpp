@@ -31,14 +31,14 @@ std::vector<double> axis_coordinates_m(double low, double high, int pixels) {
 // Rows are dealt out round-robin; each pixel is a pure function of its position, so the map is
 // the same whatever the thread count.
 template <class Field>
-void evaluate_rows_cpu(const DynamicsModel& dynamics, const Field& field, double body_radius_m,
-                       int threads, ZeroVelocityMap* map) {
+void evaluate_rows_cpu(const DynamicsModel& dynamics, const Field& field, double impact_radius_m,
+                       double spacecraft_radius_m, int threads, ZeroVelocityMap* map) {
   const int columns = map->columns(), rows = map->rows();
   auto work = [&](int first) {
     for (int j = first; j < rows; j += threads)
       for (int i = 0; i < columns; ++i) {
         const MapPixel p =
-            potential_map_pixel(dynamics, field, body_radius_m,
+            potential_map_pixel(dynamics, field, impact_radius_m, spacecraft_radius_m,
                                 plane_point_m(map->axes, map->axis0_m[i], map->axis1_m[j]));
         const size_t index = static_cast<size_t>(j) * columns + i;
         map->potential_m2_s2[index] = p.potential_m2_s2;
@@ -57,7 +57,7 @@ void evaluate_gpu(const AnalysisModel& model, const DynamicsModel& dynamics, Zer
 #ifdef EGLIDER_HAVE_CUDA
   GpuPotentialMap gpu = std::visit(
       [&](const auto& field) {
-        return potential_map_gpu(dynamics, field, model.body_radius_m, map->axes, map->axis0_m,
+        return potential_map_gpu(dynamics, field, impact_radius_m(model), map->axes, map->axis0_m,
                                  map->axis1_m);
       },
       model.field.sampler);
@@ -160,11 +160,16 @@ ZeroVelocityMap compute_zero_velocity_map(const AnalysisModel& model, double cha
   map.axis1_m = axis_coordinates_m(e[2], e[3], settings.rows);
   const DynamicsModel dynamics = with_charge_to_mass(model.dynamics, charge_to_mass_C_kg);
 
+  map.gravity = model.gravity;
   std::string gpu_name;
-  // The GPU map reads the model from device memory, where no polyhedron is copied yet: a
-  // polyhedron body's map runs on the CPU.
-  const bool gpu = use_gpu_backend(settings.backend, &gpu_name) &&
-                   dynamics.gravity.kind != GravityModelKind::kPolyhedron;
+  // The GPU map kernel is compiled for the point mass only (no harmonics or polyhedron in device
+  // memory): other models are mapped on the CPU.
+  const bool point_mass = model.dynamics.gravity.kind == GravityModelKind::kPointMass;
+  if (!point_mass && settings.backend == BackendChoice::kGpu)
+    throw InputError(
+        "--backend gpu: the GPU zero-velocity map supports point-mass gravity only "
+        "(body.gravity = \"point\"); use --backend cpu or auto");
+  const bool gpu = point_mass && use_gpu_backend(settings.backend, &gpu_name);
   const auto start = std::chrono::steady_clock::now();
   if (gpu) {
     evaluate_gpu(model, dynamics, &map);
@@ -178,7 +183,8 @@ ZeroVelocityMap compute_zero_velocity_map(const AnalysisModel& model, double cha
         std::min(settings.threads > 0 ? settings.threads : default_cpu_threads(), settings.rows);
     std::visit(
         [&](const auto& field) {
-          evaluate_rows_cpu(dynamics, field, model.body_radius_m, threads, &map);
+          evaluate_rows_cpu(dynamics, field, impact_radius_m(model), model.spacecraft_radius_m,
+                            threads, &map);
         },
         model.field.sampler);
     map.backend = "cpu";

@@ -8,8 +8,10 @@ namespace eglider {
 
 inline constexpr ChoiceTable<BackendChoice, 3> kBackendChoices{
     {{"auto", BackendChoice::kAuto}, {"gpu", BackendChoice::kGpu}, {"cpu", BackendChoice::kCpu}}};
-inline constexpr ChoiceTable<GravityChoice, 2> kGravityChoices{
-    {{"point", GravityChoice::kPoint}, {"polyhedron", GravityChoice::kPolyhedron}}};
+inline constexpr ChoiceTable<GravityChoice, 3> kGravityChoices{
+    {{"point", GravityChoice::kPoint},
+     {"spherical_harmonics", GravityChoice::kSphericalHarmonics},
+     {"polyhedron", GravityChoice::kPolyhedron}}};
 inline constexpr ChoiceTable<ShapeUnits, 2> kShapeUnitsChoices{
     {{"km", ShapeUnits::kKilometre}, {"m", ShapeUnits::kMetre}}};
 inline constexpr ChoiceTable<OrbitModelChoice, 2> kOrbitModelChoices{
@@ -27,8 +29,13 @@ inline constexpr ChoiceTable<FieldSourceChoice, 4> kFieldSourceChoices{
      {"synthetic", FieldSourceChoice::kSynthetic}}};
 inline constexpr ChoiceTable<OutsidePolicyChoice, 2> kOutsidePolicyChoices{
     {{"zero", OutsidePolicyChoice::kZero}, {"error", OutsidePolicyChoice::kError}}};
+inline constexpr ChoiceTable<FieldInterpolationChoice, 2> kFieldInterpolationChoices{
+    {{"trilinear-e", FieldInterpolationChoice::kTrilinearE},
+     {"tricubic-phi", FieldInterpolationChoice::kTricubicPhi}}};
 inline constexpr ChoiceTable<SyntheticGridChoice, 2> kSyntheticGridChoices{
     {{"study", SyntheticGridChoice::kStudy}, {"full", SyntheticGridChoice::kFull}}};
+inline constexpr ChoiceTable<PlasmaScalingChoice, 2> kPlasmaScalingChoices{
+    {{"none", PlasmaScalingChoice::kNone}, {"solar-wind", PlasmaScalingChoice::kSolarWind}}};
 inline constexpr ChoiceTable<IntegratorChoice, 2> kIntegratorChoices{
     {{"rk4", IntegratorChoice::kRk4}, {"dopri5", IntegratorChoice::kDopri5}}};
 

@@ -42,7 +42,13 @@ const std::vector<KeySpec> kCampaignKeys{
 const std::vector<KeySpec> kBodyKeys{
     {"mu", "gravitational parameter, m^3/s^2"},
     {"radius", "body radius, m"},
-    {"gravity", "gravity model"},
+    {"gravity", "point, spherical_harmonics or polyhedron"},
+    {"gravity_file", "spherical-harmonics coefficient file (eglider text or ICGEM .gfc)"},
+    {"spin_axis_ra_deg", "right ascension of the spin axis (ICRF), deg"},
+    {"spin_axis_dec_deg", "declination of the spin axis (ICRF), deg"},
+    {"prime_meridian_deg", "prime meridian W0 at rotation_epoch_jd, deg"},
+    {"rotation_rate_deg_per_day", "rotation rate W_dot, deg/day"},
+    {"rotation_epoch_jd", "epoch of W0, Julian date"},
     {"shape_file", "shape model file (.obj or .tab), for gravity = polyhedron"},
     {"shape_units", "unit of the shape file's coordinates: km or m"},
     {"density_kg_m3", "bulk density, kg/m^3, for gravity = polyhedron"},
@@ -53,6 +59,7 @@ const std::vector<KeySpec> kOrbitKeys{
     {"eccentricity", "heliocentric eccentricity"},
     {"period_days", "heliocentric orbit period, days"},
     {"true_anomaly0_deg", "initial true anomaly, deg"},
+    {"epoch_jd", "the campaign's t = 0, Julian date"},
 };
 const std::vector<KeySpec> kSpacecraftKeys{
     {"mass", "spacecraft mass, kg"},
@@ -74,6 +81,7 @@ const std::vector<KeySpec> kFieldKeys{
     {"file", "field file path, needed for source = \"file\""},
     {"model", "synthetic field model name, needed for source = \"synthetic\""},
     {"outside", "zero or error"},
+    {"interpolation", "trilinear-e or tricubic-phi (gridded fields)"},
     {"scale", "factor on E and phi"},
     {"symmetry", "none, mirror-y, mirror-z or quarter-yz (source = \"file\")"},
     {"body_center_grid", "[x, y, z] body centre in the file's grid coordinates, m"},
@@ -81,6 +89,8 @@ const std::vector<KeySpec> kFieldKeys{
     {"grid", "study or full (source = \"synthetic\")"},
     {"grid_extent", "[x0, x1, y0, y1, z0, z1] in RIC, m (grid = \"full\")"},
     {"grid_spacing", "node spacing, m (grid = \"full\")"},
+    {"plasma_scaling", "none or solar-wind (source = \"synthetic\")"},
+    {"electron_temperature_exponent", "a_e in T_e ~ d^-a_e (plasma_scaling = \"solar-wind\")"},
 };
 const std::vector<KeySpec> kInitialKeys{
     {"position", "initial position [x, y, z] in RIC, m"},
@@ -221,22 +231,67 @@ void parse_polyhedron_body(const TomlTableReader& r, BodySection& b) {
     check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
     b.density_kg_m3 = b.mu_m3_s2 / g_volume;
   }
+  // The shape does not rotate: its body frame is RIC at t = 0 (docs/gravity.md).
+  for (const char* key : {"spin_axis_ra_deg", "spin_axis_dec_deg", "prime_meridian_deg",
+                          "rotation_rate_deg_per_day", "rotation_epoch_jd"})
+    if (r.has(key))
+      r.fail(key,
+             "not valid with body.gravity = \"polyhedron\": the shape is fixed in RIC (its "
+             "body frame is RIC at t = 0)");
+}
+
+// Table 2 of the study: spin axis at the ICRF pole, W0 = 0, 1 deg/day at JD 2451545.
+constexpr double kJ2000_jd = 2451545.0;
+
+BodyRotationSection parse_rotation(const TomlTableReader& r) {
+  BodyRotationSection rot;
+  rot.spin_axis_ra_deg = r.number_or("spin_axis_ra_deg", 0.0);
+  rot.spin_axis_dec_deg = r.number_or("spin_axis_dec_deg", 90.0);
+  r.check(rot.spin_axis_dec_deg >= -90.0 && rot.spin_axis_dec_deg <= 90.0, "spin_axis_dec_deg",
+          rot.spin_axis_dec_deg, "must be >= -90 and <= 90 deg");
+  rot.prime_meridian_deg = r.number_or("prime_meridian_deg", 0.0);
+  rot.rate_deg_per_day = r.number_or("rotation_rate_deg_per_day", 1.0);
+  rot.epoch_jd = r.number_or("rotation_epoch_jd", kJ2000_jd);
+  return rot;
 }
 
 BodySection parse_body(const TomlTableReader& r) {
   BodySection b{};
   b.gravity = read_choice(r, "gravity", kGravityChoices, GravityChoice::kPoint);
-  if (b.gravity == GravityChoice::kPoint) {
+  const bool harmonics = b.gravity == GravityChoice::kSphericalHarmonics;
+  const bool polyhedron = b.gravity == GravityChoice::kPolyhedron;
+  if (harmonics && !r.has("gravity_file"))
+    r.fail_missing("gravity_file", "needed for body.gravity = \"spherical_harmonics\"");
+  if (!harmonics && r.has("gravity_file"))
+    r.fail("gravity_file", "only valid with body.gravity = \"spherical_harmonics\"");
+  if (!polyhedron)
     for (const char* key : {"shape_file", "shape_units", "density_kg_m3"})
       if (r.has(key))
         r.fail(key, "only valid with body.gravity = \"polyhedron\"");
+  if (harmonics) {
+    const std::string file = r.required_string("gravity_file");
+    if (file.empty())
+      r.fail("gravity_file", "must name a coefficient file");
+    b.gravity_file = resolve_relative_to(r.source(), file);
+    b.harmonics =
+        std::make_shared<const HarmonicCoefficientSet>(load_harmonic_coefficients(b.gravity_file));
+    b.mu_m3_s2 = b.harmonics->gm_m3_s2;
+    // GM comes from the file; a body.mu beside it must say the same.
+    if (const std::optional<double> mu = r.number("mu")) {
+      r.check(std::abs(*mu - b.mu_m3_s2) <= 1e-12 * b.mu_m3_s2, "mu", *mu,
+              fmt::format("differs from the GM of {} ({} m^3/s^2); leave body.mu out with "
+                          "spherical harmonics",
+                          b.gravity_file, b.mu_m3_s2));
+    }
+  } else if (!polyhedron) {
     b.mu_m3_s2 = r.required_number("mu");
     check_positive(r, "mu", b.mu_m3_s2, "m^3/s^2");
   }
   b.radius_m = r.required_number("radius");
   check_positive(r, "radius", b.radius_m, "m");
-  if (b.gravity == GravityChoice::kPolyhedron)
+  if (polyhedron)
     parse_polyhedron_body(r, b);
+  b.rotation = parse_rotation(r);
   return b;
 }
 
@@ -256,7 +311,15 @@ OrbitSection parse_orbit(const TomlTableReader& r) {
   o.period_days = r.number("period_days");
   if (o.period_days)
     check_positive(r, "period_days", *o.period_days, "days");
+  // A key that changes nothing is refused, never silently ignored: under CW the frame rotates
+  // uniformly and no term depends on the anomaly.
+  if (o.model == OrbitModelChoice::kCw && r.has("true_anomaly0_deg")) {
+    r.fail("true_anomaly0_deg",
+           "has no effect with orbit.model = \"cw\" (the Clohessy-Wiltshire frame rotates "
+           "uniformly); remove it or set orbit.model = \"full\"");
+  }
   o.true_anomaly0_deg = r.number_or("true_anomaly0_deg", 0.0);
+  o.epoch_jd = r.number_or("epoch_jd", kJ2000_jd);
   return o;
 }
 
@@ -399,6 +462,45 @@ void parse_synthetic_grid(const TomlTableReader& r, FieldSection& f) {
   check_positive(r, "grid_spacing", f.grid_spacing_m, "m");
 }
 
+// Only a synthetic model can be generated again at another distance. A field file holds one PIC
+// run's plasma: rescaling its E and phi by a factor would keep the run's sheath thickness and
+// wake, which are exactly what changes with distance, so it is refused (docs/campaign-format.md).
+void parse_plasma_scaling(const TomlTableReader& r, FieldSection& f) {
+  f.plasma_scaling =
+      read_choice(r, "plasma_scaling", kPlasmaScalingChoices, PlasmaScalingChoice::kNone);
+  const bool scaled = f.plasma_scaling == PlasmaScalingChoice::kSolarWind;
+  if (scaled && f.source != FieldSourceChoice::kSynthetic) {
+    r.fail("plasma_scaling",
+           f.source == FieldSourceChoice::kFile
+               ? "a field file (PIC data) cannot be rescaled with heliocentric distance: its "
+                 "sheath and wake are those of the run that made it; use a file computed at "
+                 "this distance, or a synthetic model, or plasma_scaling = \"none\""
+               : "only a synthetic model (source = \"synthetic\") has plasma parameters to "
+                 "scale; use plasma_scaling = \"none\"");
+  }
+  if (!scaled && r.has("electron_temperature_exponent"))
+    r.fail("electron_temperature_exponent", "only used with plasma_scaling = \"solar-wind\"");
+  f.electron_temperature_exponent = r.number_or("electron_temperature_exponent", 0.5);
+  r.check(f.electron_temperature_exponent >= -0.5 && f.electron_temperature_exponent <= 1.5,
+          "electron_temperature_exponent", f.electron_temperature_exponent,
+          "must be within [-0.5, 1.5] (measured: 0.3 fast wind to 0.6 slow wind)");
+}
+
+// trilinear-e is the default everywhere until the consistent scheme's Hessian is continuous:
+// the C1 tricubic's second derivatives jump at the nodes and flip stability classes there
+// (docs/interpolation.md, "The Hessian is the weak part").
+void parse_interpolation(const TomlTableReader& r, FieldSection& f) {
+  const bool gridded =
+      f.source == FieldSourceChoice::kFile || f.source == FieldSourceChoice::kSynthetic;
+  if (r.has("interpolation") && !gridded) {
+    r.fail("interpolation", fmt::format("only valid with a gridded field (field.source = \"file\" "
+                                        "or \"synthetic\"; field.source is \"{}\")",
+                                        choice_name(kFieldSourceChoices, f.source)));
+  }
+  f.interpolation = read_choice(r, "interpolation", kFieldInterpolationChoices,
+                                FieldInterpolationChoice::kTrilinearE);
+}
+
 FieldSection parse_field(const TomlTableReader& r) {
   FieldSection f;
   f.source = read_choice(r, "source", kFieldSourceChoices, FieldSourceChoice::kNone);
@@ -415,11 +517,13 @@ FieldSection parse_field(const TomlTableReader& r) {
   if (f.source == FieldSourceChoice::kSynthetic && f.model.empty()) {
     r.fail("model", "must name a synthetic field model");
   }
-  f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kZero);
+  f.outside = read_choice(r, "outside", kOutsidePolicyChoices, OutsidePolicyChoice::kError);
+  parse_interpolation(r, f);
   f.scale = r.number_or("scale", 1.0);
   r.check(f.scale >= 0.0, "scale", f.scale, "must be >= 0");
   parse_field_placement(r, f);
   parse_synthetic_grid(r, f);
+  parse_plasma_scaling(r, f);
   return f;
 }
 
@@ -459,21 +563,30 @@ PropagationSection parse_propagation(const TomlTableReader& r, const BodySection
 }
 
 InitialSection parse_initial(const TomlTableReader& r, const BodySection& body,
+                             const SpacecraftSection& spacecraft,
                              const PropagationSection& propagation) {
   InitialSection i;
   i.position_m = r.required_vector3("position");
   const double distance = norm(i.position_m);
+  // The impact surface: the spacecraft's surface touches the body's (docs/physics.md, Events):
+  // the sphere of body.radius + spacecraft.radius, or for a polyhedron the shape itself, where the
+  // signed distance to it reaches spacecraft.radius.
   if (body.gravity == GravityChoice::kPolyhedron) {
     const auto shape = load_polyhedron(body.shape_file, body.shape_units);
     const Vec3 r0{i.position_m[0], i.position_m[1], i.position_m[2]};
     const double altitude = polyhedron_signed_distance_m(polyhedron_view(*shape, 1.0), r0);
-    if (altitude <= 0.0)
-      r.fail("position", fmt::format("must lie outside the shape model: {} m inside '{}'",
-                                     -altitude, body.shape_file));
-  } else if (distance <= body.radius_m) {
-    r.fail("position", fmt::format("must lie outside the body: |position| = {} m is not > "
-                                   "body.radius = {} m",
-                                   distance, body.radius_m));
+    if (altitude <= spacecraft.radius_m)
+      r.fail("position",
+             fmt::format("must lie outside the shape model with the spacecraft clear of it: "
+                         "signed distance {} m to '{}' is not > spacecraft.radius = {} m",
+                         altitude, body.shape_file, spacecraft.radius_m));
+  } else {
+    const double impact_m = body.radius_m + spacecraft.radius_m;
+    if (distance <= impact_m)
+      r.fail("position",
+             fmt::format("must keep the spacecraft clear of the body: |position| = {} m "
+                         "is not > body.radius + spacecraft.radius = {} m",
+                         distance, impact_m));
   }
   if (distance >= propagation.escape_distance_m) {
     r.fail("position", fmt::format("must lie inside the escape sphere: |position| = {} m is not < "
@@ -581,6 +694,8 @@ std::vector<InputFile> campaign_input_files(const CampaignSettings& settings) {
     inputs.push_back({"campaign file", settings.source_path});
   if (settings.field.source == FieldSourceChoice::kFile)
     inputs.push_back({"field file", settings.field.file});
+  if (settings.body.gravity == GravityChoice::kSphericalHarmonics)
+    inputs.push_back({"gravity coefficient file", settings.body.gravity_file});
   if (settings.body.gravity == GravityChoice::kPolyhedron)
     inputs.push_back({"shape file", settings.body.shape_file});
   return inputs;
@@ -606,7 +721,8 @@ CampaignSettings parse_campaign_toml(std::string_view text, const std::string& s
   settings.sun = parse_sun(sections.sun);
   settings.field = parse_field(sections.field);
   settings.propagation = parse_propagation(sections.propagation, settings.body);
-  settings.initial = parse_initial(sections.initial, settings.body, settings.propagation);
+  settings.initial =
+      parse_initial(sections.initial, settings.body, settings.spacecraft, settings.propagation);
   settings.hold = parse_hold(sections.hold, settings.initial);
   settings.basin = parse_basin(sections.basin, settings.campaign, settings.hold);
   if (settings.basin) {

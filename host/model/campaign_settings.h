@@ -2,23 +2,30 @@
 // The campaign file, resolved: every key with its value (defaults filled in), SI units.
 // docs/campaign-format.md documents each key; campaign_loader.cpp validates them.
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "host/model/harmonic_coefficients.h"
+
 namespace eglider {
 
 enum class BackendChoice { kAuto, kGpu, kCpu };
-enum class GravityChoice { kPoint, kPolyhedron };
+enum class GravityChoice { kPoint, kSphericalHarmonics, kPolyhedron };
 enum class ShapeUnits { kKilometre, kMetre };
 enum class OrbitModelChoice { kCw, kFull };
 enum class SrpChoice { kNone, kCannonball };
 enum class ShadowChoice { kNone, kCylindrical, kConical };
 enum class FieldSourceChoice { kNone, kUniform, kFile, kSynthetic };
 enum class OutsidePolicyChoice { kZero, kError };
+// How a gridded field is sampled (docs/interpolation.md): trilinear in the stored E and phi
+// separately, or the tricubic interpolant of phi with E = -grad phi exactly.
+enum class FieldInterpolationChoice { kTrilinearE, kTricubicPhi };
 enum class SyntheticGridChoice { kStudy, kFull };
+enum class PlasmaScalingChoice { kNone, kSolarWind };
 enum class IntegratorChoice { kRk4, kDopri5 };
 enum class CampaignKind { kDispersion, kBasin };
 enum class BasinPlane { kXy, kXz, kYz };
@@ -32,10 +39,24 @@ struct CampaignSection {
   BackendChoice backend;
 };
 
+// The body's rotational elements (study Table 2, IAU style; docs/physics.md "The rotating body").
+struct BodyRotationSection {
+  double spin_axis_ra_deg;
+  double spin_axis_dec_deg;
+  double prime_meridian_deg;  // W0 at epoch_jd
+  double rate_deg_per_day;    // W_dot
+  double epoch_jd;            // the epoch of W0
+};
+
 struct BodySection {
-  double mu_m3_s2;  // for a polyhedron given by its density: G rho V
+  double mu_m3_s2;  // with spherical harmonics: the coefficient file's GM; for a polyhedron
+                    // given by its density: G rho V
   double radius_m;
   GravityChoice gravity;
+  std::string gravity_file;  // spherical_harmonics: resolved relative to the campaign file
+  // spherical_harmonics: the file's coefficients (shared: settings are copied, the data are not).
+  std::shared_ptr<const HarmonicCoefficientSet> harmonics;
+  BodyRotationSection rotation;
   // gravity = "polyhedron": the shape model (resolved relative to the campaign file), the unit of
   // its coordinates, and the density (given, or mu / (G V) from the mesh volume V).
   std::string shape_file;
@@ -49,6 +70,7 @@ struct OrbitSection {
   double eccentricity;
   std::optional<double> period_days;  // N from the period when given, else Kepler's third law
   double true_anomaly0_deg;
+  double epoch_jd;  // the campaign's t = 0 (Julian date, TDB)
 };
 
 struct SpacecraftSection {
@@ -75,6 +97,9 @@ struct FieldSection {
   std::string file;   // for source = "file", resolved relative to the campaign file
   std::string model;  // for source = "synthetic"
   OutsidePolicyChoice outside;
+  // The key's value, trilinear-e without it; the analysis commands' --interpolation overrides
+  // it (host/model/field_interpolation.h).
+  FieldInterpolationChoice interpolation;
   double scale;  // multiplies E and phi of any field
   // Placement overrides for source = "file" (empty / nullopt: as the file says).
   std::string symmetry;
@@ -84,6 +109,11 @@ struct FieldSection {
   SyntheticGridChoice grid;
   std::array<double, 6> grid_extent_m;  // for grid = "full": x0, x1, y0, y1, z0, z1 (RIC)
   double grid_spacing_m;                // for grid = "full"
+  // source = "synthetic": kNone uses the parameters as given at every distance (the study's
+  // assumption); kSolarWind takes them as the plasma at 1 AU and scales them to the orbit's
+  // semi-major axis (fields/synthetic/heliocentric_scaling.h).
+  PlasmaScalingChoice plasma_scaling;
+  double electron_temperature_exponent;  // T_e ~ d^-a_e, with plasma_scaling = "solar-wind"
 };
 
 struct InitialSection {

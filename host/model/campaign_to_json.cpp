@@ -48,6 +48,7 @@ nlohmann::json field_to_json(const FieldSection& f) {
       json["uniform"] = f.uniform_V_m;
       break;
     case FieldSourceChoice::kFile:
+      json["interpolation"] = choice_name(kFieldInterpolationChoices, f.interpolation);
       json["file"] = f.file;
       if (!f.symmetry.empty())
         json["symmetry"] = f.symmetry;
@@ -55,9 +56,13 @@ nlohmann::json field_to_json(const FieldSection& f) {
         json["body_center_grid"] = *f.body_center_grid_m;
       break;
     case FieldSourceChoice::kSynthetic:
+      json["interpolation"] = choice_name(kFieldInterpolationChoices, f.interpolation);
       json["model"] = f.model;
       json["parameters"] = f.parameters;
       json["grid"] = choice_name(kSyntheticGridChoices, f.grid);
+      json["plasma_scaling"] = choice_name(kPlasmaScalingChoices, f.plasma_scaling);
+      if (f.plasma_scaling == PlasmaScalingChoice::kSolarWind)
+        json["electron_temperature_exponent"] = f.electron_temperature_exponent;
       if (f.grid == SyntheticGridChoice::kFull) {
         json["grid_extent"] = f.grid_extent_m;
         json["grid_spacing"] = f.grid_spacing_m;
@@ -86,6 +91,19 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
     json["body"]["shape_units"] = choice_name(kShapeUnitsChoices, s.body.shape_units);
     json["body"]["density_kg_m3"] = s.body.density_kg_m3;
   }
+  // The rotation matters only for a field that turns with the body: a point mass leaves it out.
+  if (s.body.gravity == GravityChoice::kSphericalHarmonics) {
+    const BodyRotationSection& rot = s.body.rotation;
+    const HarmonicCoefficientSet& h = *s.body.harmonics;
+    json["body"]["gravity_file"] = s.body.gravity_file;
+    json["body"]["gravity_degree"] = h.degree;
+    json["body"]["reference_radius_m"] = h.reference_radius_m;
+    json["body"]["spin_axis_ra_deg"] = rot.spin_axis_ra_deg;
+    json["body"]["spin_axis_dec_deg"] = rot.spin_axis_dec_deg;
+    json["body"]["prime_meridian_deg"] = rot.prime_meridian_deg;
+    json["body"]["rotation_rate_deg_per_day"] = rot.rate_deg_per_day;
+    json["body"]["rotation_epoch_jd"] = rot.epoch_jd;
+  }
   // period_days null: the mean motion comes from Kepler's third law.
   json["orbit"] = {{"model", choice_name(kOrbitModelChoices, s.orbit.model)},
                    {"semi_major_axis_au", s.orbit.semi_major_axis_au},
@@ -93,6 +111,8 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
                    {"period_days", s.orbit.period_days ? nlohmann::json(*s.orbit.period_days)
                                                        : nlohmann::json(nullptr)},
                    {"true_anomaly0_deg", s.orbit.true_anomaly0_deg}};
+  if (s.body.gravity == GravityChoice::kSphericalHarmonics)
+    json["orbit"]["epoch_jd"] = s.orbit.epoch_jd;
   json["spacecraft"] = {{"mass", s.spacecraft.mass_kg},
                         {"radius", s.spacecraft.radius_m},
                         {"charge", s.spacecraft.charge_C},

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fields/field_loader.h"
+#include "fields/synthetic/heliocentric_scaling.h"
 #include "fields/synthetic/synthetic_grid.h"
 #include "fields/synthetic/synthetic_registry.h"
 #include "host/base/errors.h"
@@ -22,19 +23,34 @@ HeliocentricOrbit make_heliocentric_orbit(const OrbitSection& orbit) {
           mean_from_true_anomaly(theta0, orbit.eccentricity)};
 }
 
+GravityModel make_gravity_model(const CampaignSettings& s) {
+  GravityModel gravity{GravityModelKind::kPointMass, s.body.mu_m3_s2, {}, {}, {}};
+  if (s.body.gravity == GravityChoice::kPoint)
+    return gravity;  // the rotation stays zero: a point mass never evaluates it
+  if (s.body.gravity == GravityChoice::kPolyhedron) {
+    // Cached by load_polyhedron for the life of the process: the model points into it. The
+    // polyhedron's body frame is RIC at t = 0 (the shape does not rotate), so the shape file's
+    // axes are RIC axes; the rotation stays zero, unused.
+    const auto shape = load_polyhedron(s.body.shape_file, s.body.shape_units);
+    gravity.kind = GravityModelKind::kPolyhedron;
+    gravity.polyhedron = polyhedron_view(*shape, s.body.density_kg_m3);
+    return gravity;
+  }
+  gravity.kind = GravityModelKind::kSphericalHarmonics;
+  gravity.harmonics = s.body.harmonics->view();
+  const BodyRotationSection& rot = s.body.rotation;
+  gravity.rotation =
+      make_body_rotation(rot.spin_axis_ra_deg, rot.spin_axis_dec_deg, rot.prime_meridian_deg,
+                         rot.rate_deg_per_day, s.orbit.epoch_jd - rot.epoch_jd);
+  return gravity;
+}
+
 DynamicsModel make_dynamics_model(const CampaignSettings& s) {
   DynamicsModel model{};
   model.frame.kind = s.orbit.model == OrbitModelChoice::kCw ? FrameModelKind::kClohessyWiltshire
                                                             : FrameModelKind::kFullEccentric;
   model.frame.orbit = make_heliocentric_orbit(s.orbit);
-  model.gravity = {GravityModelKind::kPointMass, s.body.mu_m3_s2, {}};
-  if (s.body.gravity == GravityChoice::kPolyhedron) {
-    // Cached by load_polyhedron for the life of the process: the model points into it. The body
-    // frame is RIC (no rotation yet), so the shape file's axes are RIC axes.
-    const auto shape = load_polyhedron(s.body.shape_file, s.body.shape_units);
-    model.gravity.kind = GravityModelKind::kPolyhedron;
-    model.gravity.polyhedron = polyhedron_view(*shape, s.body.density_kg_m3);
-  }
+  model.gravity = make_gravity_model(s);
 
   const OpticalCoefficients optical{s.spacecraft.c_abs, s.spacecraft.c_spec, s.spacecraft.c_diff};
   model.srp.enabled = s.spacecraft.srp == SrpChoice::kCannonball;
@@ -71,9 +87,32 @@ PropagationSettings make_propagation_settings(const CampaignSettings& s) {
   const bool gridded =
       s.field.source == FieldSourceChoice::kFile || s.field.source == FieldSourceChoice::kSynthetic;
   ps.events = {s.body.radius_m, p.escape_distance_m, p.event_tolerance_s,
-               gridded && s.field.outside == OutsidePolicyChoice::kError};
+               gridded && s.field.outside == OutsidePolicyChoice::kError, s.spacecraft.radius_m};
   return ps;
 }
+
+namespace {
+
+// The campaign's synthetic model on `grid`; with plasma_scaling = "solar-wind" its parameters
+// are taken as the plasma at 1 AU and the model is generated again from them scaled to the
+// orbit's semi-major axis.
+FieldData generate_campaign_synthetic_field(const CampaignSettings& s, const GridGeometry& grid) {
+  const FieldSection& f = s.field;
+  auto model = make_synthetic_model(f.model, f.parameters, s.body.radius_m);
+  if (f.plasma_scaling == PlasmaScalingChoice::kNone)
+    return generate_synthetic_field(*model, grid);
+  const SolarWindScalingLaw law{f.electron_temperature_exponent};
+  const PlasmaScaling scaling = solar_wind_scaling(law, s.orbit.semi_major_axis_au);
+  const nlohmann::ordered_json at_1au = model->resolved_parameters();
+  model = make_synthetic_model(f.model, scale_model_parameters(f.model, at_1au, scaling),
+                               s.body.radius_m);
+  FieldData data = generate_synthetic_field(*model, grid);
+  data.metadata.plasma_scaling = describe_plasma_scaling(law, scaling);
+  data.metadata.plasma_scaling["parameters_1au"] = at_1au;
+  return data;
+}
+
+}  // namespace
 
 CampaignField make_campaign_field(const CampaignSettings& s) {
   const FieldSection& f = s.field;
@@ -91,13 +130,15 @@ CampaignField make_campaign_field(const CampaignSettings& s) {
   if (f.source == FieldSourceChoice::kFile) {
     data = std::make_shared<FieldData>(load_field_file(f.file, {f.symmetry, f.body_center_grid_m}));
   } else {
-    const auto model = make_synthetic_model(f.model, f.parameters, s.body.radius_m);
     const GridGeometry grid = f.grid == SyntheticGridChoice::kStudy
                                   ? study_grid()
                                   : full_domain_grid(f.grid_extent_m, f.grid_spacing_m);
-    data = std::make_shared<FieldData>(generate_synthetic_field(*model, grid));
+    data = std::make_shared<FieldData>(generate_campaign_synthetic_field(s, grid));
   }
-  return {data->view(f.scale), data};
+  const GridField view = data->view(f.scale);
+  if (f.interpolation == FieldInterpolationChoice::kTricubicPhi)
+    return {tricubic_view(view), data};
+  return {view, data};
 }
 
 TranslationalState make_initial_state(const CampaignSettings& s) {

@@ -18,11 +18,13 @@ struct HoldRegion {
 struct NoShape {};
 
 // The altitude is above the body's surface: the sphere of body_radius_m for a point mass, the
-// shape model for a polyhedron (the gravity kind is the propagation's template parameter). Only
-// the polyhedron's tracker carries the shape, so the point-mass kernels hold nothing more.
-template <GravityModelKind Gravity = GravityModelKind::kPointMass>
+// shape model for a polyhedron (the gravity tag of gravity.h is the propagation's template
+// parameter; the engine names a concrete tag, never AnyGravity). Only the polyhedron's tracker
+// carries the shape, so the other kernels hold nothing more.
+template <class Gravity = PointMassGravity>
 struct HoldTracker {
-  static constexpr bool kShaped = Gravity == GravityModelKind::kPolyhedron;
+  static_assert(!std::is_same_v<Gravity, AnyGravity>, "the hold tracker takes a concrete tag");
+  static constexpr bool kShaped = std::is_same_v<Gravity, PolyhedronGravity>;
   using Shape = std::conditional_t<kShaped, PolyhedronModel, NoShape>;
   EGLIDER_HD static Shape shape_of(const GravityModel& gravity) {
     if constexpr (kShaped)

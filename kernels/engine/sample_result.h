@@ -29,7 +29,7 @@ struct SampleResult {
   Vec3 final_velocity_m_s;
 };
 
-template <int N, GravityModelKind Gravity>
+template <int N, class Gravity>
 EGLIDER_HD SampleResult classify_sample(const PropagationResult<N>& run,
                                         const HoldTracker<Gravity>& hold, double duration_s) {
   SampleResult out;

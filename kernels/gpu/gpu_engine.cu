@@ -25,8 +25,9 @@ __global__ void __launch_bounds__(kThreadsPerBlock)
 
 // MinBlocksPerSm caps the registers at 65536 / (128 MinBlocksPerSm) per thread: 1 (or 2) leaves
 // the compiler free (up to 255); 3 and 4 (170, 128) trade spills for occupancy.
-// Gravity: the point mass or the polyhedron, fixed for the run like the integrator.
-template <IntegratorKind Integrator, int MinBlocksPerSm, GravityModelKind Gravity, class Field>
+// Gravity is a tag of kernels/physics/gravity.h: one kernel per gravity model (the point mass,
+// the spherical harmonics, the polyhedron), fixed for the run like the integrator.
+template <IntegratorKind Integrator, class Gravity, int MinBlocksPerSm, class Field>
 __global__ void __launch_bounds__(kThreadsPerBlock, MinBlocksPerSm)
     sample_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
                   long long count, SampleResult* results) {
@@ -40,7 +41,7 @@ __global__ void __launch_bounds__(kThreadsPerBlock, MinBlocksPerSm)
 // runs one trial per iteration, so a lane whose sample ended (an impact, an escape) starts the
 // next sample at the next trial instead of idling until its warp's longest sample ends. Which
 // thread runs a sample never changes its result.
-template <GravityModelKind Gravity, class Field>
+template <class Gravity, class Field>
 __global__ void __launch_bounds__(kThreadsPerBlock)
     refill_kernel(EngineSettings settings, Field field, const SampleDraws* __restrict__ draws,
                   long long count, SampleResult* results, unsigned long long* next_sample) {
@@ -62,7 +63,7 @@ __global__ void __launch_bounds__(kThreadsPerBlock)
   }
 }
 
-template <GravityModelKind Gravity, class Field>
+template <class Gravity, class Field>
 void launch_refill(unsigned long long* next_sample, cudaStream_t stream,
                    const EngineSettings& settings, const Field& field, const SampleDraws* draws,
                    long long count, SampleResult* results) {
@@ -79,39 +80,39 @@ void launch_refill(unsigned long long* next_sample, cudaStream_t stream,
       <<<grid, kThreadsPerBlock, 0, stream>>>(settings, field, draws, count, results, next_sample);
 }
 
-template <IntegratorKind Integrator, GravityModelKind Gravity, class Field>
+template <IntegratorKind Integrator, class Gravity, class Field>
 void launch_with_budget(int min_blocks_per_sm, unsigned grid, cudaStream_t stream,
                         const EngineSettings& settings, const Field& field,
                         const SampleDraws* draws, long long count, SampleResult* results) {
   constexpr int block = kThreadsPerBlock;
   // Register budgets other than the compiler's own are built for the gridded field only, the
-  // default campaign's path (point-mass gravity): it is what GpuEngineTuning sweeps (bench/).
+  // default campaign's path with point-mass gravity: it is what GpuEngineTuning sweeps (bench/).
   if constexpr (std::is_same_v<Field, CellCachedTextureField> &&
-                Gravity == GravityModelKind::kPointMass) {
+                std::is_same_v<Gravity, PointMassGravity>) {
     switch (min_blocks_per_sm) {
       case 3:
-        sample_kernel<Integrator, 3, Gravity>
+        sample_kernel<Integrator, Gravity, 3>
             <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
         return;
       case 4:
-        sample_kernel<Integrator, 4, Gravity>
+        sample_kernel<Integrator, Gravity, 4>
             <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
         return;
       default:
         break;
     }
   }
-  sample_kernel<Integrator, 1, Gravity>
+  sample_kernel<Integrator, Gravity, 1>
       <<<grid, block, 0, stream>>>(settings, field, draws, count, results);
 }
 
-// The campaign's integrator and gravity are fixed for the run: one kernel per integrator, gravity
-// kind and field type.
-template <GravityModelKind Gravity, class Field>
-void launch_sample_kernel(const GpuEngineTuning& tuning, unsigned long long* next_sample,
-                          unsigned grid, cudaStream_t stream, const EngineSettings& settings,
-                          const Field& field, const SampleDraws* draws, long long count,
-                          SampleResult* results) {
+// The campaign's integrator and gravity model are fixed for the run: one kernel per integrator,
+// gravity model and field type.
+template <class Gravity, class Field>
+void launch_sample_kernel_as(const GpuEngineTuning& tuning, unsigned long long* next_sample,
+                             unsigned grid, cudaStream_t stream, const EngineSettings& settings,
+                             const Field& field, const SampleDraws* draws, long long count,
+                             SampleResult* results) {
   const int min_blocks_per_sm = tuning.min_blocks_per_sm;
   if (tuning.refill_lanes && settings.propagation.integrator == IntegratorKind::kDopri5) {
     launch_refill<Gravity>(next_sample, stream, settings, field, draws, count, results);
@@ -121,6 +122,23 @@ void launch_sample_kernel(const GpuEngineTuning& tuning, unsigned long long* nex
   } else {
     launch_with_budget<IntegratorKind::kDopri5, Gravity>(min_blocks_per_sm, grid, stream, settings,
                                                          field, draws, count, results);
+  }
+}
+
+template <class Field>
+void launch_sample_kernel(const GpuEngineTuning& tuning, unsigned long long* next_sample,
+                          unsigned grid, cudaStream_t stream, const EngineSettings& settings,
+                          const Field& field, const SampleDraws* draws, long long count,
+                          SampleResult* results) {
+  if (settings.nominal_model.gravity.kind == GravityModelKind::kSphericalHarmonics) {
+    launch_sample_kernel_as<SphericalHarmonicsGravity>(tuning, next_sample, grid, stream, settings,
+                                                       field, draws, count, results);
+  } else if (settings.nominal_model.gravity.kind == GravityModelKind::kPolyhedron) {
+    launch_sample_kernel_as<PolyhedronGravity>(tuning, next_sample, grid, stream, settings, field,
+                                               draws, count, results);
+  } else {
+    launch_sample_kernel_as<PointMassGravity>(tuning, next_sample, grid, stream, settings, field,
+                                              draws, count, results);
   }
 }
 
@@ -196,19 +214,21 @@ struct BatchSlot {
 struct GpuEngine::Impl {
   EngineSettings settings;
   GpuEngineTuning tuning;
-  std::variant<NoField, UniformField, GridField> field;
+  FieldSampler field;
   std::unique_ptr<DeviceTexture> texture;
+  DeviceBuffer<double> tricubic_nodes;  // a TricubicGridField's nodes; field points into them
   // The polyhedron's arrays in device memory; settings' PolyhedronModel points here.
   DeviceBuffer<Vec3> shape_vertices;
   DeviceBuffer<PolyhedronFacet> shape_facets;
   DeviceBuffer<PolyhedronEdge> shape_edges;
   DeviceBuffer<DispersionPlan> plan;
+  // Spherical-harmonics gravity: the coefficients in device memory; settings point into them.
+  DeviceBuffer<double> harmonic_c, harmonic_s;
   BatchSlot slots[2];
   long long launched = 0, finished = 0;  // batches so far; slot of batch b: b % 2
 };
 
-GpuEngine::GpuEngine(const EngineSettings& settings,
-                     const std::variant<NoField, UniformField, GridField>& field, TextureMode mode,
+GpuEngine::GpuEngine(const EngineSettings& settings, const FieldSampler& field, TextureMode mode,
                      const DispersionPlan& plan, GpuEngineTuning tuning)
     : impl_(std::make_unique<Impl>()) {
   impl_->settings = settings;
@@ -216,6 +236,27 @@ GpuEngine::GpuEngine(const EngineSettings& settings,
   impl_->field = field;
   if (const GridField* grid = std::get_if<GridField>(&field)) {
     impl_->texture = std::make_unique<DeviceTexture>(*grid, mode);
+  } else if (const TricubicGridField* tricubic = std::get_if<TricubicGridField>(&field)) {
+    const GridGeometry& g = tricubic->geometry;
+    const size_t values = 4ull * g.nodes[0] * g.nodes[1] * g.nodes[2];
+    impl_->tricubic_nodes = device_alloc<double>(values);
+    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->tricubic_nodes.get(), tricubic->nodes,
+                                  values * sizeof(double), cudaMemcpyHostToDevice));
+    TricubicGridField device_field = *tricubic;
+    device_field.nodes = impl_->tricubic_nodes.get();
+    impl_->field = device_field;
+  }
+  HarmonicCoefficients& harmonics = impl_->settings.nominal_model.gravity.harmonics;
+  if (settings.nominal_model.gravity.kind == GravityModelKind::kSphericalHarmonics) {
+    const size_t n = static_cast<size_t>(harmonic_index(harmonics.degree + 1, 0));
+    impl_->harmonic_c = device_alloc<double>(n);
+    impl_->harmonic_s = device_alloc<double>(n);
+    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->harmonic_c.get(), harmonics.c, n * sizeof(double),
+                                  cudaMemcpyHostToDevice));
+    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->harmonic_s.get(), harmonics.s, n * sizeof(double),
+                                  cudaMemcpyHostToDevice));
+    harmonics.c = impl_->harmonic_c.get();
+    harmonics.s = impl_->harmonic_s.get();
   }
   PolyhedronModel& shape = impl_->settings.nominal_model.gravity.polyhedron;
   if (settings.nominal_model.gravity.kind == GravityModelKind::kPolyhedron) {
@@ -262,20 +303,20 @@ void GpuEngine::launch(long long first, long long count) {
   draw_kernel<<<grid, block, 0, stream>>>(s.plan.get(), first, count, slot.draws.get());
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   unsigned long long* next = slot.next_sample.get();
-  with_gravity_kind(s.settings.nominal_model.gravity.kind, [&](auto gravity) {
-    constexpr GravityModelKind kGravity = decltype(gravity)::value;
-    if (s.texture) {
-      launch_sample_kernel<kGravity>(s.tuning, next, grid, stream, s.settings,
-                                     CellCachedTextureField{s.texture->sampler(), {}},
-                                     slot.draws.get(), count, slot.results.get());
-    } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
-      launch_sample_kernel<kGravity>(s.tuning, next, grid, stream, s.settings, *uniform,
-                                     slot.draws.get(), count, slot.results.get());
-    } else {
-      launch_sample_kernel<kGravity>(s.tuning, next, grid, stream, s.settings, NoField{},
-                                     slot.draws.get(), count, slot.results.get());
-    }
-  });
+  if (s.texture) {
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings,
+                         CellCachedTextureField{s.texture->sampler(), {}}, slot.draws.get(), count,
+                         slot.results.get());
+  } else if (const TricubicGridField* tricubic = std::get_if<TricubicGridField>(&s.field)) {
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, *tricubic, slot.draws.get(),
+                         count, slot.results.get());
+  } else if (const UniformField* uniform = std::get_if<UniformField>(&s.field)) {
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, *uniform, slot.draws.get(),
+                         count, slot.results.get());
+  } else {
+    launch_sample_kernel(s.tuning, next, grid, stream, s.settings, NoField{}, slot.draws.get(),
+                         count, slot.results.get());
+  }
   EGLIDER_CUDA_CHECK(cudaGetLastError());
   count_outcomes_kernel<<<grid, block, 0, stream>>>(slot.results.get(), count, slot.counts.get());
   EGLIDER_CUDA_CHECK(cudaGetLastError());

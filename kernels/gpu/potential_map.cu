@@ -9,7 +9,7 @@ namespace eglider {
 namespace {
 
 template <class Field>
-__global__ void potential_map_kernel(DynamicsModel model, Field field, double body_radius_m,
+__global__ void potential_map_kernel(DynamicsModel model, Field field, double impact_radius_m,
                                      MapPlaneAxes plane, const double* __restrict__ axis0_m,
                                      const double* __restrict__ axis1_m, int columns, int rows,
                                      double* potential, unsigned char* flags) {
@@ -17,7 +17,8 @@ __global__ void potential_map_kernel(DynamicsModel model, Field field, double bo
   const int j = blockIdx.y * blockDim.y + threadIdx.y;
   if (i >= columns || j >= rows)
     return;
-  const MapPixel pixel = potential_map_pixel(model, field, body_radius_m,
+  // The GPU map is the point mass's only: the sphere alone bounds the body.
+  const MapPixel pixel = potential_map_pixel(model, field, impact_radius_m, 0.0,
                                              plane_point_m(plane, axis0_m[i], axis1_m[j]));
   const long long index = static_cast<long long>(j) * columns + i;
   potential[index] = pixel.potential_m2_s2;
@@ -49,7 +50,7 @@ class EventPair {
 };
 
 template <class Field>
-GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double body_radius_m,
+GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double impact_radius_m,
                        const MapPlaneAxes& plane, const std::vector<double>& axis0_m,
                        const std::vector<double>& axis1_m) {
   const int columns = static_cast<int>(axis0_m.size());
@@ -66,7 +67,7 @@ GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double bo
   const dim3 grid((columns + block.x - 1) / block.x, (rows + block.y - 1) / block.y);
   const EventPair events;
   EGLIDER_CUDA_CHECK(cudaEventRecord(events.start()));
-  potential_map_kernel<<<grid, block>>>(model, field, body_radius_m, plane, d_axis0.get(),
+  potential_map_kernel<<<grid, block>>>(model, field, impact_radius_m, plane, d_axis0.get(),
                                         d_axis1.get(), columns, rows, d_potential.get(),
                                         d_flags.get());
   EGLIDER_CUDA_CHECK(cudaGetLastError());
@@ -83,31 +84,51 @@ GpuPotentialMap launch(const DynamicsModel& model, const Field& field, double bo
 }  // namespace
 
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const NoField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m) {
-  return launch(model, field, body_radius_m, plane, axis0_m, axis1_m);
+  return launch(model, field, impact_radius_m, plane, axis0_m, axis1_m);
 }
 
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m) {
-  return launch(model, field, body_radius_m, plane, axis0_m, axis1_m);
+  return launch(model, field, impact_radius_m, plane, axis0_m, axis1_m);
 }
 
-GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
-                                  const std::vector<double>& axis0_m,
-                                  const std::vector<double>& axis1_m) {
+namespace {
+
+// Both gridded samplers over a device copy of their FP64 nodes.
+template <class Gridded>
+GpuPotentialMap launch_gridded(const DynamicsModel& model, const Gridded& field,
+                               double impact_radius_m, const MapPlaneAxes& plane,
+                               const std::vector<double>& axis0_m,
+                               const std::vector<double>& axis1_m) {
   const GridGeometry& g = field.geometry;
   const size_t values = 4ull * g.nodes[0] * g.nodes[1] * g.nodes[2];
   const auto d_nodes = device_alloc<double>(values);
   EGLIDER_CUDA_CHECK(
       cudaMemcpy(d_nodes.get(), field.nodes, values * sizeof(double), cudaMemcpyHostToDevice));
-  GridField device_field = field;
+  Gridded device_field = field;
   device_field.nodes = d_nodes.get();
-  return launch(model, device_field, body_radius_m, plane, axis0_m, axis1_m);
+  return launch(model, device_field, impact_radius_m, plane, axis0_m, axis1_m);
+}
+
+}  // namespace
+
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m) {
+  return launch_gridded(model, field, impact_radius_m, plane, axis0_m, axis1_m);
+}
+
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const TricubicGridField& field,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m) {
+  return launch_gridded(model, field, impact_radius_m, plane, axis0_m, axis1_m);
 }
 
 }  // namespace eglider

@@ -7,6 +7,7 @@
 
 #include "kernels/fields/analytic_fields.h"
 #include "kernels/fields/grid_field.h"
+#include "kernels/fields/tricubic_grid_field.h"
 #include "kernels/physics/potential.h"
 
 namespace eglider {
@@ -40,8 +41,15 @@ struct MapPixel {
 
 template <class Field>
 EGLIDER_HD MapPixel potential_map_pixel(const DynamicsModel& model, const Field& field,
-                                        double body_radius_m, Vec3 r) {
-  if (surface_altitude_m(model.gravity, body_radius_m, r) < 0.0)
+                                        double impact_radius_m, double spacecraft_radius_m,
+                                        Vec3 r) {
+  // Inside the impact surface: the sphere |r| < R_body + R_sc (impact_radius_m), or for a shape
+  // model the signed distance to the shape < R_sc, as the propagators' impact event.
+  const bool inside =
+      model.gravity.kind == GravityModelKind::kPolyhedron
+          ? polyhedron_signed_distance_m(model.gravity.polyhedron, r) < spacecraft_radius_m
+          : norm(r) < impact_radius_m;
+  if (inside)
     return {std::numeric_limits<double>::quiet_NaN(), kMapPixelInsideBody};
   const unsigned char flag = field.sample(r).inside_domain ? kMapPixelOk : kMapPixelOutsideField;
   return {effective_potential_m2_s2(model, field, r), flag};
@@ -55,17 +63,22 @@ struct GpuPotentialMap {
 
 // U over the grid axis0_m x axis1_m of `plane`, one thread per pixel. Throws CudaError.
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const NoField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);
 // The field's FP64 nodes (host memory) are copied to device global memory and read by the same
 // GridField sampler as the CPU: no texture, no float rounding.
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& field,
-                                  double body_radius_m, const MapPlaneAxes& plane,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
+                                  const std::vector<double>& axis0_m,
+                                  const std::vector<double>& axis1_m);
+// The same over the tricubic interpolant of the nodes' phi (kernels/fields/tricubic.h).
+GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const TricubicGridField& field,
+                                  double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);
 

@@ -1,7 +1,9 @@
 #pragma once
-// Terminal events: impact (altitude above the body's surface <= 0), escape (|r| >= escape
-// distance), leaving the field's domain (when its outside policy is "error") and a non-finite
-// state. A crossing is detected at step ends and located on the step's dense output.
+// Terminal events: impact (the spacecraft's surface reaches the body: |r| <= body radius +
+// spacecraft radius for a sphere, signed distance to the shape <= spacecraft radius for a shape
+// model, see TranslationalRhs::impact_function_m), escape (|r| >= escape distance), leaving the
+// field's domain (when its outside policy is "error") and a non-finite state. A crossing is
+// detected at step ends and located on the step's dense output.
 #include <cmath>
 
 #include "kernels/physics/hd.h"
@@ -22,10 +24,15 @@ struct EventSettings {
   double escape_distance_m;
   double time_tolerance_s;
   bool field_boundary_terminal;  // outside = "error": leaving the field's domain ends the run
+  // The spacecraft is a sphere about its centre of mass (the state's position): it touches the
+  // body when the centre is this far above the surface. 0 makes the impact a centre crossing.
+  double spacecraft_radius_m;
 };
 
-// Signed distances that turn non-positive at an event. The impact function is the right-hand
-// side's surface_altitude_m: |r| - body_radius for a sphere, the distance to a shape model.
+// Signed distances that turn non-positive at an event.
+EGLIDER_HD double impact_function_m(const EventSettings& ev, Vec3 r) {
+  return norm(r) - (ev.body_radius_m + ev.spacecraft_radius_m);
+}
 EGLIDER_HD double escape_function_m(const EventSettings& ev, Vec3 r) {
   return ev.escape_distance_m - norm(r);
 }

@@ -1,20 +1,28 @@
 #pragma once
-// Main-body gravity: the point mass (study eqs. 13-14) and the constant-density polyhedron
-// (polyhedron.h). GravityModel is plain data; each kind has its own part of it.
-#include <type_traits>
-
+// Main-body gravity (study eqs. 13-17). GravityModel is plain data: a kind, GM, and what the
+// other kinds need (the harmonic coefficients, the body's rotation, the polyhedron). Each kind has
+// a tag type whose static functions evaluate it in RIC at time t; kernels take the tag as a
+// template parameter so that each model is compiled into its own kernel, and the point mass keeps
+// its code (no rotation evaluated, no branch). AnyGravity branches on the kind at run time, for
+// host paths (nominal propagation, analyses). A further model adds a kind, a tag and one case each
+// in AnyGravity and in the engine's dispatch (run_sample.h, gpu_engine.cu).
+#include "kernels/physics/body_rotation.h"
 #include "kernels/physics/hd.h"
+#include "kernels/physics/orbit.h"
 #include "kernels/physics/polyhedron.h"
+#include "kernels/physics/spherical_harmonics.h"
 #include "kernels/physics/vec3.h"
 
 namespace eglider {
 
-enum class GravityModelKind : int { kPointMass = 0, kPolyhedron = 1 };
+enum class GravityModelKind : int { kPointMass = 0, kSphericalHarmonics = 1, kPolyhedron = 2 };
 
 struct GravityModel {
   GravityModelKind kind;
-  double mu_m3_s2;             // every kind: G M (the polyhedron's is G rho V)
-  PolyhedronModel polyhedron;  // kPolyhedron only
+  double mu_m3_s2;                 // every kind: G M (the polyhedron's is G rho V)
+  HarmonicCoefficients harmonics;  // kSphericalHarmonics: in the body-fixed frame
+  BodyRotation rotation;           // the body-fixed frame; used by the harmonics only
+  PolyhedronModel polyhedron;      // kPolyhedron: in RIC at t = 0 (the shape does not rotate)
 };
 
 EGLIDER_HD Vec3 point_mass_acceleration(double mu_m3_s2, Vec3 r) {
@@ -40,54 +48,118 @@ EGLIDER_HD double point_mass_potential(double mu_m3_s2, Vec3 r) {
   return -mu_m3_s2 / norm(r);
 }
 
-// The propagators take the kind as a template parameter, so that the point-mass kernels stay as
-// they were (no branch on the kind in the right-hand side). The analyses, outside the hot loop,
-// call the untemplated versions below, which branch on gravity.kind.
-template <GravityModelKind Kind>
-EGLIDER_HD Vec3 gravity_acceleration_of(const GravityModel& gravity, Vec3 r) {
-  if constexpr (Kind == GravityModelKind::kPolyhedron)
-    return polyhedron_acceleration(gravity.polyhedron, r);
-  else
-    return point_mass_acceleration(gravity.mu_m3_s2, r);
-}
-
-EGLIDER_HD Vec3 gravity_acceleration(const GravityModel& gravity, Vec3 r) {
-  return gravity.kind == GravityModelKind::kPolyhedron
-             ? gravity_acceleration_of<GravityModelKind::kPolyhedron>(gravity, r)
-             : gravity_acceleration_of<GravityModelKind::kPointMass>(gravity, r);
-}
-EGLIDER_HD Mat3 gravity_gradient(const GravityModel& gravity, Vec3 r) {
-  return gravity.kind == GravityModelKind::kPolyhedron ? polyhedron_gradient(gravity.polyhedron, r)
-                                                       : point_mass_gradient(gravity.mu_m3_s2, r);
-}
-EGLIDER_HD double gravity_potential(const GravityModel& gravity, Vec3 r) {
-  return gravity.kind == GravityModelKind::kPolyhedron
-             ? polyhedron_potential_m2_s2(gravity.polyhedron, r)
-             : point_mass_potential(gravity.mu_m3_s2, r);
-}
-
-// Height above the body's surface (m; negative inside): the sphere of body.radius for the point
-// mass, the shape model for the polyhedron. Impact is altitude <= 0.
-template <GravityModelKind Kind>
-EGLIDER_HD double surface_altitude_m(const GravityModel& gravity, double body_radius_m, Vec3 r) {
-  if constexpr (Kind == GravityModelKind::kPolyhedron)
-    return polyhedron_signed_distance_m(gravity.polyhedron, r);
-  else
+struct PointMassGravity {
+  EGLIDER_HD static Vec3 acceleration(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return point_mass_acceleration(g.mu_m3_s2, r);
+  }
+  EGLIDER_HD static Mat3 gradient(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return point_mass_gradient(g.mu_m3_s2, r);
+  }
+  EGLIDER_HD static double potential(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return point_mass_potential(g.mu_m3_s2, r);
+  }
+  // Height above the body's surface (m; negative inside): the sphere of body.radius.
+  EGLIDER_HD static double surface_altitude_m(const GravityModel&, double body_radius_m, Vec3 r) {
     return norm(r) - body_radius_m;
-}
-EGLIDER_HD double surface_altitude_m(const GravityModel& gravity, double body_radius_m, Vec3 r) {
-  return gravity.kind == GravityModelKind::kPolyhedron
-             ? surface_altitude_m<GravityModelKind::kPolyhedron>(gravity, body_radius_m, r)
-             : surface_altitude_m<GravityModelKind::kPointMass>(gravity, body_radius_m, r);
-}
+  }
+  // Whether the impact is against a shape model rather than the sphere (dynamics.h).
+  EGLIDER_HD static constexpr bool shaped(const GravityModel&) { return false; }
+};
 
-// Calls f(std::integral_constant<GravityModelKind, K>{}) for the model's kind K: the one place
-// where host code turns the runtime kind into the propagators' template parameter.
-template <class F>
-decltype(auto) with_gravity_kind(GravityModelKind kind, F&& f) {
-  if (kind == GravityModelKind::kPolyhedron)
-    return f(std::integral_constant<GravityModelKind, GravityModelKind::kPolyhedron>{});
-  return f(std::integral_constant<GravityModelKind, GravityModelKind::kPointMass>{});
+// The field is given in the body frame: r is rotated into it at t, the result back to RIC.
+struct SphericalHarmonicsGravity {
+  EGLIDER_HD static Vec3 acceleration(const GravityModel& g, const FrameModel& frame, double t_s,
+                                      Vec3 r) {
+    const Mat3 b = body_from_ric(g.rotation, frame.orbit, t_s);
+    return transpose_times(b, spherical_harmonic_acceleration(g.harmonics, b * r));
+  }
+  EGLIDER_HD static Mat3 gradient(const GravityModel& g, const FrameModel& frame, double t_s,
+                                  Vec3 r) {
+    const Mat3 b = body_from_ric(g.rotation, frame.orbit, t_s);
+    return transpose(b) * spherical_harmonic_gradient(g.harmonics, b * r) * b;
+  }
+  EGLIDER_HD static double potential(const GravityModel& g, const FrameModel& frame, double t_s,
+                                     Vec3 r) {
+    return spherical_harmonic_potential(g.harmonics,
+                                        body_from_ric(g.rotation, frame.orbit, t_s) * r);
+  }
+  EGLIDER_HD static double surface_altitude_m(const GravityModel&, double body_radius_m, Vec3 r) {
+    return norm(r) - body_radius_m;
+  }
+  EGLIDER_HD static constexpr bool shaped(const GravityModel&) { return false; }
+};
+
+// The constant-density polyhedron (polyhedron.h). Its body frame is RIC at t = 0: the shape is
+// not rotated with the body's rotational elements (the impact event's distance to the shape is a
+// function of position only), so frame and t are unused. The surface is the shape itself.
+struct PolyhedronGravity {
+  EGLIDER_HD static Vec3 acceleration(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return polyhedron_acceleration(g.polyhedron, r);
+  }
+  EGLIDER_HD static Mat3 gradient(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return polyhedron_gradient(g.polyhedron, r);
+  }
+  EGLIDER_HD static double potential(const GravityModel& g, const FrameModel&, double, Vec3 r) {
+    return polyhedron_potential_m2_s2(g.polyhedron, r);
+  }
+  EGLIDER_HD static double surface_altitude_m(const GravityModel& g, double, Vec3 r) {
+    return polyhedron_signed_distance_m(g.polyhedron, r);
+  }
+  EGLIDER_HD static constexpr bool shaped(const GravityModel&) { return true; }
+};
+
+struct AnyGravity {
+  EGLIDER_HD static Vec3 acceleration(const GravityModel& g, const FrameModel& frame, double t_s,
+                                      Vec3 r) {
+    if (g.kind == GravityModelKind::kSphericalHarmonics)
+      return SphericalHarmonicsGravity::acceleration(g, frame, t_s, r);
+    if (g.kind == GravityModelKind::kPolyhedron)
+      return PolyhedronGravity::acceleration(g, frame, t_s, r);
+    return PointMassGravity::acceleration(g, frame, t_s, r);
+  }
+  EGLIDER_HD static Mat3 gradient(const GravityModel& g, const FrameModel& frame, double t_s,
+                                  Vec3 r) {
+    if (g.kind == GravityModelKind::kSphericalHarmonics)
+      return SphericalHarmonicsGravity::gradient(g, frame, t_s, r);
+    if (g.kind == GravityModelKind::kPolyhedron)
+      return PolyhedronGravity::gradient(g, frame, t_s, r);
+    return PointMassGravity::gradient(g, frame, t_s, r);
+  }
+  EGLIDER_HD static double potential(const GravityModel& g, const FrameModel& frame, double t_s,
+                                     Vec3 r) {
+    if (g.kind == GravityModelKind::kSphericalHarmonics)
+      return SphericalHarmonicsGravity::potential(g, frame, t_s, r);
+    if (g.kind == GravityModelKind::kPolyhedron)
+      return PolyhedronGravity::potential(g, frame, t_s, r);
+    return PointMassGravity::potential(g, frame, t_s, r);
+  }
+  EGLIDER_HD static double surface_altitude_m(const GravityModel& g, double body_radius_m, Vec3 r) {
+    if (g.kind == GravityModelKind::kPolyhedron)
+      return PolyhedronGravity::surface_altitude_m(g, body_radius_m, r);
+    return PointMassGravity::surface_altitude_m(g, body_radius_m, r);
+  }
+  EGLIDER_HD static bool shaped(const GravityModel& g) {
+    return g.kind == GravityModelKind::kPolyhedron;
+  }
+};
+
+// In RIC at time t, whatever the kind.
+EGLIDER_HD Vec3 gravity_acceleration(const GravityModel& gravity, const FrameModel& frame,
+                                     double t_s, Vec3 r) {
+  return AnyGravity::acceleration(gravity, frame, t_s, r);
+}
+EGLIDER_HD Mat3 gravity_gradient(const GravityModel& gravity, const FrameModel& frame, double t_s,
+                                 Vec3 r) {
+  return AnyGravity::gradient(gravity, frame, t_s, r);
+}
+EGLIDER_HD double gravity_potential(const GravityModel& gravity, const FrameModel& frame,
+                                    double t_s, Vec3 r) {
+  return AnyGravity::potential(gravity, frame, t_s, r);
+}
+// Height above the body's surface (m; negative inside), whatever the kind: the sphere of
+// body.radius, or the shape model for the polyhedron.
+EGLIDER_HD double surface_altitude_m(const GravityModel& gravity, double body_radius_m, Vec3 r) {
+  return AnyGravity::surface_altitude_m(gravity, body_radius_m, r);
 }
 
 }  // namespace eglider

@@ -135,7 +135,8 @@ TEST_CASE("invalid choices", "[campaign]") {
       {with_appended("[orbit]\nmodel = \"kepler\"\n"),
        "bad.toml:15: orbit.model: must be one of \"cw\", \"full\" (got \"kepler\")"},
       {with_line(3, "radius = 14.0\ngravity = \"pines\""),
-       "bad.toml:4: body.gravity: must be one of \"point\", \"polyhedron\" (got \"pines\")"},
+       "bad.toml:4: body.gravity: must be one of \"point\", \"spherical_harmonics\", "
+       "\"polyhedron\" (got \"pines\")"},
       {with_appended("[sun]\nshadow = \"umbra\"\n"),
        "bad.toml:15: sun.shadow: must be one of \"none\", \"cylindrical\", \"conical\" (got "
        "\"umbra\")"},
@@ -180,11 +181,24 @@ TEST_CASE("out-of-range values", "[campaign]") {
   });
 }
 
+TEST_CASE("field.interpolation: a known scheme, and only for a gridded field", "[campaign]") {
+  check_errors({
+      {with_appended("[field]\nsource = \"synthetic\"\nmodel = \"pic-like\"\n"
+                     "interpolation = \"tricubic\"\n"),
+       "bad.toml:17: field.interpolation: must be one of \"trilinear-e\", \"tricubic-phi\" (got "
+       "\"tricubic\")"},
+      {with_appended("[field]\nsource = \"uniform\"\nuniform = [1, 0, 0]\n"
+                     "interpolation = \"tricubic-phi\"\n"),
+       "bad.toml:17: field.interpolation: only valid with a gridded field (field.source = "
+       "\"file\" or \"synthetic\"; field.source is \"uniform\") (got \"tricubic-phi\")"},
+  });
+}
+
 TEST_CASE("initial position inside the body or beyond the escape distance", "[campaign]") {
   check_errors({
       {with_line(11, "position = [10, 0, 0]"),
-       "bad.toml:11: initial.position: must lie outside the body: |position| = 10 m is not > "
-       "body.radius = 14 m (got [10, 0, 0])"},
+       "bad.toml:11: initial.position: must keep the spacecraft clear of the body: |position| = "
+       "10 m is not > body.radius + spacecraft.radius = 14.065 m (got [10, 0, 0])"},
       {with_line(11, "position = [0, 20000, 0]"),
        "bad.toml:11: initial.position: must lie inside the escape sphere: |position| = 20000 m is "
        "not < propagation.escape_distance = 10000 m (got [0, 20000, 0])"},

@@ -1,7 +1,9 @@
 // What the loader fills in when a file says nothing, and what campaign_to_json writes back.
 #include <catch2/catch.hpp>
 
+#include "host/base/errors.h"
 #include "host/model/campaign_loader.h"
+#include "host/model/field_interpolation.h"
 #include "tests/support/campaign_fixture.h"
 
 namespace eglider {
@@ -40,7 +42,9 @@ TEST_CASE("defaults fill every key the file leaves out", "[campaign]") {
   CHECK(s.sun.shadow == ShadowChoice::kNone);
   CHECK(s.field.source == FieldSourceChoice::kNone);
   CHECK(s.field.uniform_V_m == std::array<double, 3>{0.0, 0.0, 0.0});
-  CHECK(s.field.outside == OutsidePolicyChoice::kZero);
+  // Leaving a grid ends the trajectory unless zero field is asked for (docs/campaign-format.md).
+  CHECK(s.field.outside == OutsidePolicyChoice::kError);
+  CHECK(s.field.plasma_scaling == PlasmaScalingChoice::kNone);
   CHECK(s.initial.velocity_m_s == std::array<double, 3>{0.0, 0.0, 0.0});
   CHECK(s.propagation.integrator == IntegratorChoice::kDopri5);
   CHECK(s.propagation.step_s == 10.0);
@@ -159,7 +163,14 @@ TEST_CASE("campaign_to_json writes the resolved settings under the file's keys",
   CHECK(json["spacecraft"]["c_spec"] == 0.43);
   CHECK(json["sun"]["flux_1au"] == 1361.0);
   CHECK(json["sun"]["shadow"] == "none");
-  CHECK(json["field"] == nlohmann::json{{"source", "none"}, {"outside", "zero"}, {"scale", 1.0}});
+  CHECK(json["field"] == nlohmann::json{{"source", "synthetic"},
+                                        {"model", "study-calibrated"},
+                                        {"outside", "zero"},
+                                        {"scale", 1.0},
+                                        {"parameters", nlohmann::json::object()},
+                                        {"grid", "study"},
+                                        {"plasma_scaling", "none"},
+                                        {"interpolation", "trilinear-e"}});
   CHECK(json["initial"]["position"] == std::vector<double>{177.453, 0.0, 0.0});
   CHECK(json["propagation"]["integrator"] == "dopri5");
   CHECK(json["propagation"]["duration"] == 86400.0);
@@ -185,10 +196,40 @@ TEST_CASE("campaign_to_json writes field keys and vector list values as in the f
   const nlohmann::json json = campaign_to_json(parse_campaign_toml(text, "x.toml"));
   CHECK(json["orbit"]["period_days"].is_null());
   CHECK(json["field"] == nlohmann::json{{"source", "uniform"},
-                                        {"outside", "zero"},
+                                        {"outside", "error"},
                                         {"scale", 1.0},
                                         {"uniform", {0.1, 0.0, 0.0}}});
   CHECK(json["dispersion"][0]["values"] == nlohmann::json{{0.0, 0.0, 0.0}, {1e-3, 0.0, 0.0}});
+}
+
+TEST_CASE("field.interpolation defaults to trilinear-e, and the analyses' option overrides it",
+          "[campaign]") {
+  const auto synthetic = [](testing::CampaignToml campaign) {
+    return parse_campaign_toml(
+        campaign.set("field", {{"source", "synthetic"}, {"model", "pic-like"}}).str(), "x.toml");
+  };
+  const CampaignSettings dispersion = synthetic(minimal());
+  CHECK(dispersion.field.interpolation == FieldInterpolationChoice::kTrilinearE);
+  CHECK(campaign_to_json(dispersion)["field"]["interpolation"] == "trilinear-e");
+  // A basin map too, until the consistent scheme's Hessian is continuous (docs/interpolation.md).
+  CHECK(load_campaign_file(std::string(EGLIDER_SOURCE_DIR) + "/campaigns/basin-default.toml")
+            .field.interpolation == FieldInterpolationChoice::kTrilinearE);
+  // An analysis takes the campaign's scheme unless the command's option names one.
+  CHECK(with_analysis_interpolation(dispersion, std::nullopt).field.interpolation ==
+        FieldInterpolationChoice::kTrilinearE);
+  CHECK(with_analysis_interpolation(dispersion, FieldInterpolationChoice::kTricubicPhi)
+            .field.interpolation == FieldInterpolationChoice::kTricubicPhi);
+  const CampaignSettings named = parse_campaign_toml(
+      minimal()
+          .set("field",
+               {{"source", "synthetic"}, {"model", "pic-like"}, {"interpolation", "trilinear-e"}})
+          .str(),
+      "x.toml");
+  CHECK(with_analysis_interpolation(named, std::nullopt).field.interpolation ==
+        FieldInterpolationChoice::kTrilinearE);
+  CHECK_THROWS_AS(with_analysis_interpolation(parse_campaign_toml(minimal().str(), "x.toml"),
+                                              FieldInterpolationChoice::kTricubicPhi),
+                  InputError);
 }
 
 }  // namespace

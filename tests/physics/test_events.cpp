@@ -176,8 +176,8 @@ struct NanAfter {
     return rhs(t, s);
   }
   double field_domain_distance_m(Vec3 r) const { return rhs.field_domain_distance_m(r); }
-  double surface_altitude_m(double body_radius_m, Vec3 r) const {
-    return rhs.surface_altitude_m(body_radius_m, r);
+  double impact_function_m(const EventSettings& ev, Vec3 r) const {
+    return rhs.impact_function_m(ev, r);
   }
 };
 

@@ -28,6 +28,9 @@ std::string write_ellipsoid(const TempDir& dir) {
   return path;
 }
 
+// The spacecraft is a sphere: it touches the shape when its centre is this far from the mesh.
+constexpr double kSpacecraftRadius_m = 0.5;
+
 CampaignToml falling_campaign(const std::string& shape, Vec3 start) {
   CampaignToml campaign = CampaignToml::minimal();
   campaign
@@ -38,6 +41,7 @@ CampaignToml falling_campaign(const std::string& shape, Vec3 start) {
                                 {"density_kg_m3", 2000.0}})
       .set("orbit", "period_days", 1e12)  // frame terms negligible (N ~ 7e-17 rad/s)
       .set("spacecraft", "srp", "none")
+      .set("spacecraft", "radius", kSpacecraftRadius_m)
       .set("initial", "position", {start.x, start.y, start.z})
       .set("propagation", {{"duration", 20000.0}, {"max_step", 50.0}, {"event_tolerance", 1e-6}});
   return campaign;
@@ -48,20 +52,23 @@ TEST_CASE("A fall onto an elongated ellipsoid impacts its shape model", "[polyhe
   const std::string shape = write_ellipsoid(dir);
   struct Case {
     Vec3 start;
-    Vec3 surface;  // where the fall along the axis meets the mesh
+    Vec3 contact;  // where the fall along the axis brings the spacecraft's surface to the mesh
   };
-  // Along the long and the middle axis: the sphere of radius 10 would be met at 10 m instead.
-  for (const Case& c :
-       {Case{{40.0, 0.0, 0.0}, {20.0, 0.0, 0.0}}, Case{{0.0, 30.0, 0.0}, {0.0, 12.0, 0.0}}}) {
+  // Along the long and the middle axis, R_sc above the mesh (20 m and 12 m): the sphere of
+  // radius 10 would be met at 10 m + R_sc instead.
+  const double h = kSpacecraftRadius_m;
+  for (const Case& c : {Case{{40.0, 0.0, 0.0}, {20.0 + h, 0.0, 0.0}},
+                        Case{{0.0, 30.0, 0.0}, {0.0, 12.0 + h, 0.0}}}) {
     INFO("start (" << c.start.x << ", " << c.start.y << ", " << c.start.z << ")");
     const CampaignSettings settings =
         parse_campaign_toml(falling_campaign(shape, c.start).str(), dir.file("fall.toml"));
     const NominalTrajectory run = propagate_nominal(settings, 0);
     REQUIRE(run.result.outcome == Outcome::kImpact);
-    CHECK(norm(run.result.event.position_m - c.surface) < 1e-3);
+    CHECK(norm(run.result.event.position_m - c.contact) < 1e-3);
     const auto data = load_polyhedron(settings.body.shape_file, settings.body.shape_units);
     CHECK(std::fabs(polyhedron_signed_distance_m(polyhedron_view(*data, 1.0),
-                                                 run.result.event.position_m)) < 1e-6);
+                                                 run.result.event.position_m) -
+                    kSpacecraftRadius_m) < 1e-6);
   }
 }
 

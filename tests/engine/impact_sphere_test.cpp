@@ -75,7 +75,7 @@ TEST_CASE("The resumable dopri5 sample uses the sample's impact sphere too", "[e
   const CampaignSettings settings = free_fall_campaign("dopri5");
   const EngineSettings engine = make_engine_settings(settings);
   const DispersionPlan plan = make_dispersion_plan(settings, 16, 1);
-  Dopri5Sample<NoField> lane;
+  Dopri5Sample<NoField, PointMassGravity> lane;
   for (long long i = 0; i < 16; ++i) {
     SampleDraws draws{};
     draw_sample(plan, i, &draws);

@@ -28,14 +28,16 @@ set(budget_tricubic_kernel_stack_bytes 272)
 set(budget_cached_dopri5_kernel_registers 255)
 set(budget_cached_dopri5_kernel_stack_bytes 64)
 set(budget_cached_dopri5_kernel_spill_bytes 32)
-# The polyhedron's kernels (sample_kernel<..., PolyhedronGravity, ...>, every field): the facet and
-# edge loops push the register count to the cap and ptxas spills (measured on sm_90 before the
-# tricubic field: 255 registers, 128 B stack, 198 B spill stores with dopri5 and the gridded
-# field); the O(facets) gravity, not the spill, bounds those kernels, so they have a stack and
-# spill budget of their own, and their spills are reported.
+# The polyhedron's kernels (sample_kernel<..., PolyhedronGravity, ...> and its refilling kernel,
+# every field): the facet and edge loops push the register count to the cap, and with the
+# gridded fields ptxas spills (measured, nvcc 13, sm_90: dopri5 over the cell-cached texture
+# 144 B of stack and 246 B of spill stores, its refilling kernel 104 B and 176 B; over
+# tricubic-phi 248 B and 406 B, refilling 272 B and 528 B; no field, uniform and every RK4
+# kernel 40 B without spills). The O(facets) gravity, not the spill, bounds those kernels, so
+# they have a stack and spill budget of their own and their spills are reported.
 set(budget_polyhedron_kernel_registers 255)
-set(budget_polyhedron_kernel_stack_bytes 100000)
-set(budget_polyhedron_kernel_spill_bytes 100000)
+set(budget_polyhedron_kernel_stack_bytes 320)
+set(budget_polyhedron_kernel_spill_bytes 640)
 
 file(STRINGS "${REPORT}" lines)
 set(kernel "")

@@ -486,13 +486,14 @@ void parse_plasma_scaling(const TomlTableReader& r, FieldSection& f) {
           "must be within [-0.5, 1.5] (measured: 0.3 fast wind to 0.6 slow wind)");
 }
 
-// trilinear-e is the default everywhere until the consistent scheme's Hessian is continuous:
-// the C1 tricubic's second derivatives jump at the nodes and flip stability classes there
-// (docs/interpolation.md, "The Hessian is the weak part").
+// Without the key a campaign's propagations use trilinear-e (the texture path, and the PIC code's
+// own E); the analysis commands resolve the key again for themselves and take tricubic-phi,
+// whose gradient and Hessian are its potential's (host/model/field_interpolation.h).
 void parse_interpolation(const TomlTableReader& r, FieldSection& f) {
   const bool gridded =
       f.source == FieldSourceChoice::kFile || f.source == FieldSourceChoice::kSynthetic;
-  if (r.has("interpolation") && !gridded) {
+  f.interpolation_given = r.has("interpolation");
+  if (f.interpolation_given && !gridded) {
     r.fail("interpolation", fmt::format("only valid with a gridded field (field.source = \"file\" "
                                         "or \"synthetic\"; field.source is \"{}\")",
                                         choice_name(kFieldSourceChoices, f.source)));

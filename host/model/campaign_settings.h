@@ -97,9 +97,10 @@ struct FieldSection {
   std::string file;   // for source = "file", resolved relative to the campaign file
   std::string model;  // for source = "synthetic"
   OutsidePolicyChoice outside;
-  // The key's value, trilinear-e without it; the analysis commands' --interpolation overrides
-  // it (host/model/field_interpolation.h).
+  // The key's value, trilinear-e without it; the analysis commands resolve it again when the key
+  // is absent, and their --interpolation overrides it (host/model/field_interpolation.h).
   FieldInterpolationChoice interpolation;
+  bool interpolation_given = false;
   double scale;  // multiplies E and phi of any field
   // Placement overrides for source = "file" (empty / nullopt: as the file says).
   std::string symmetry;

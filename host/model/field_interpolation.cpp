@@ -20,6 +20,8 @@ CampaignSettings with_analysis_interpolation(CampaignSettings settings,
   }
   if (override)
     f.interpolation = *override;
+  else if (gridded && !f.interpolation_given)
+    f.interpolation = FieldInterpolationChoice::kTricubicPhi;
   return settings;
 }
 

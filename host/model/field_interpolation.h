@@ -10,9 +10,9 @@
 
 namespace eglider {
 
-// The settings with an analysis command's --interpolation applied (none: the campaign's
-// field.interpolation). InputError when `override` is given for a campaign without a gridded
-// field.
+// The settings with field.interpolation resolved for an analysis: the command's --interpolation,
+// else the campaign's key, else tricubic-phi. InputError when `override` is given for a campaign
+// without a gridded field.
 CampaignSettings with_analysis_interpolation(CampaignSettings settings,
                                              std::optional<FieldInterpolationChoice> override);
 

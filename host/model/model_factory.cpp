@@ -118,10 +118,10 @@ CampaignField make_campaign_field(const CampaignSettings& s) {
   const FieldSection& f = s.field;
   switch (f.source) {
     case FieldSourceChoice::kNone:
-      return {NoField{}, nullptr};
+      return {NoField{}, nullptr, nullptr};
     case FieldSourceChoice::kUniform:
       return {UniformField{f.scale * Vec3{f.uniform_V_m[0], f.uniform_V_m[1], f.uniform_V_m[2]}},
-              nullptr};
+              nullptr, nullptr};
     case FieldSourceChoice::kFile:
     case FieldSourceChoice::kSynthetic:
       break;
@@ -135,10 +135,11 @@ CampaignField make_campaign_field(const CampaignSettings& s) {
                                   : full_domain_grid(f.grid_extent_m, f.grid_spacing_m);
     data = std::make_shared<FieldData>(generate_campaign_synthetic_field(s, grid));
   }
-  const GridField view = data->view(f.scale);
-  if (f.interpolation == FieldInterpolationChoice::kTricubicPhi)
-    return {tricubic_view(view), data};
-  return {view, data};
+  if (f.interpolation == FieldInterpolationChoice::kTricubicPhi) {
+    auto tricubic = std::make_shared<const TricubicNodes>(make_tricubic_nodes(*data));
+    return {tricubic->view(f.scale), data, tricubic};
+  }
+  return {data->view(f.scale), data, nullptr};
 }
 
 TranslationalState make_initial_state(const CampaignSettings& s) {

@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "fields/field_data.h"
+#include "fields/tricubic_nodes.h"
 #include "host/model/campaign_settings.h"
 #include "kernels/fields/analytic_fields.h"
 #include "kernels/fields/field_sampler.h"
@@ -15,7 +16,8 @@ namespace eglider {
 // The campaign's field: a sampler, and for gridded fields the data it points into.
 struct CampaignField {
   FieldSampler sampler;
-  std::shared_ptr<const FieldData> data;  // null for analytic sources
+  std::shared_ptr<const FieldData> data;          // null for analytic sources
+  std::shared_ptr<const TricubicNodes> tricubic;  // tricubic-phi's node derivatives, or null
 };
 
 HeliocentricOrbit make_heliocentric_orbit(const OrbitSection& orbit);

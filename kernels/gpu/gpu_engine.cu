@@ -216,7 +216,7 @@ struct GpuEngine::Impl {
   GpuEngineTuning tuning;
   FieldSampler field;
   std::unique_ptr<DeviceTexture> texture;
-  DeviceBuffer<double> tricubic_nodes;  // a TricubicGridField's nodes; field points into them
+  DeviceBuffer<double> tricubic_node_values;  // a TricubicGridField's; field points into them
   // The polyhedron's arrays in device memory; settings' PolyhedronModel points here.
   DeviceBuffer<Vec3> shape_vertices;
   DeviceBuffer<PolyhedronFacet> shape_facets;
@@ -238,12 +238,12 @@ GpuEngine::GpuEngine(const EngineSettings& settings, const FieldSampler& field, 
     impl_->texture = std::make_unique<DeviceTexture>(*grid, mode);
   } else if (const TricubicGridField* tricubic = std::get_if<TricubicGridField>(&field)) {
     const GridGeometry& g = tricubic->geometry;
-    const size_t values = 4ull * g.nodes[0] * g.nodes[1] * g.nodes[2];
-    impl_->tricubic_nodes = device_alloc<double>(values);
-    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->tricubic_nodes.get(), tricubic->nodes,
+    const size_t values = static_cast<size_t>(tricubic_value_count(g));
+    impl_->tricubic_node_values = device_alloc<double>(values);
+    EGLIDER_CUDA_CHECK(cudaMemcpy(impl_->tricubic_node_values.get(), tricubic->node_values,
                                   values * sizeof(double), cudaMemcpyHostToDevice));
     TricubicGridField device_field = *tricubic;
-    device_field.nodes = impl_->tricubic_nodes.get();
+    device_field.node_values = impl_->tricubic_node_values.get();
     impl_->field = device_field;
   }
   HarmonicCoefficients& harmonics = impl_->settings.nominal_model.gravity.harmonics;

@@ -99,20 +99,37 @@ GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const UniformField
 
 namespace {
 
-// Both gridded samplers over a device copy of their FP64 nodes.
+// The FP64 array a gridded sampler reads, and the sampler over another copy of it.
+struct StoredArray {
+  const double* values;
+  size_t count;
+};
+StoredArray stored_array(const GridField& f) {
+  return {f.nodes, 4ull * f.geometry.nodes[0] * f.geometry.nodes[1] * f.geometry.nodes[2]};
+}
+StoredArray stored_array(const TricubicGridField& f) {
+  return {f.node_values, static_cast<size_t>(tricubic_value_count(f.geometry))};
+}
+GridField over(GridField f, const double* values) {
+  f.nodes = values;
+  return f;
+}
+TricubicGridField over(TricubicGridField f, const double* values) {
+  f.node_values = values;
+  return f;
+}
+
+// Both gridded samplers over a device copy of their FP64 array.
 template <class Gridded>
 GpuPotentialMap launch_gridded(const DynamicsModel& model, const Gridded& field,
                                double impact_radius_m, const MapPlaneAxes& plane,
                                const std::vector<double>& axis0_m,
                                const std::vector<double>& axis1_m) {
-  const GridGeometry& g = field.geometry;
-  const size_t values = 4ull * g.nodes[0] * g.nodes[1] * g.nodes[2];
-  const auto d_nodes = device_alloc<double>(values);
+  const StoredArray host = stored_array(field);
+  const auto device = device_alloc<double>(host.count);
   EGLIDER_CUDA_CHECK(
-      cudaMemcpy(d_nodes.get(), field.nodes, values * sizeof(double), cudaMemcpyHostToDevice));
-  Gridded device_field = field;
-  device_field.nodes = d_nodes.get();
-  return launch(model, device_field, impact_radius_m, plane, axis0_m, axis1_m);
+      cudaMemcpy(device.get(), host.values, host.count * sizeof(double), cudaMemcpyHostToDevice));
+  return launch(model, over(field, device.get()), impact_radius_m, plane, axis0_m, axis1_m);
 }
 
 }  // namespace

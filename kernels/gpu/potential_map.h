@@ -76,7 +76,8 @@ GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const GridField& f
                                   double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,
                                   const std::vector<double>& axis1_m);
-// The same over the tricubic interpolant of the nodes' phi (kernels/fields/tricubic.h).
+// The same over the tricubic interpolant (kernels/fields/tricubic.h): its node derivatives are
+// copied.
 GpuPotentialMap potential_map_gpu(const DynamicsModel& model, const TricubicGridField& field,
                                   double impact_radius_m, const MapPlaneAxes& plane,
                                   const std::vector<double>& axis0_m,

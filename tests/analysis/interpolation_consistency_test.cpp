@@ -71,7 +71,7 @@ std::vector<Equilibrium> equilibria_of(const AnalysisModel& model) {
 
 TEST_CASE("tricubic-phi: every equilibrium found sits at a stationary point of the mapped U",
           "[analysis][interpolation]") {
-  const AnalysisModel model = pic_like_model(FieldInterpolationChoice::kTricubicPhi);
+  const AnalysisModel model = pic_like_model(std::nullopt);  // the analyses' default
   REQUIRE(std::holds_alternative<TricubicGridField>(model.field.sampler));
   const std::vector<Equilibrium> found = equilibria_of(model);
   REQUIRE(found.size() >= 2);  // the sunlit hover point and the sheath maximum at least

@@ -1,9 +1,9 @@
 // eglider's analyses on the default campaign's field (SYNTHETIC study-calibrated on the study's
-// 1.4 m quarter grid, trilinear E) against every quantitative statement of the study's results
-// (Bechini et al., JSR 2021, Sec. IV), one test per row of docs/validation.md. The references are
-// the study's own numbers, which it reads off figures and writes in prose ("about", "of the
-// order of", "at about 42 meters"), so the tolerances are that coarse: they say how each was
-// chosen. Nothing here is a number eglider printed.
+// 1.4 m quarter grid, trilinear E as the campaign names) against every quantitative statement of
+// the study's results (Bechini et al., JSR 2021, Sec. IV), one test per row of docs/validation.md.
+// The references are the study's own numbers, which it reads off figures and writes in prose
+// ("about", "of the order of", "at about 42 meters"), so the tolerances are that coarse: they say
+// how each was chosen. Nothing here is a number eglider printed.
 //
 // One reading is used throughout: a collinear equilibrium within one PIC cell (1.4 m, the study's
 // mesh, which equals its photoelectron Debye length) of a sign change of E_x is one the study's
@@ -20,6 +20,7 @@
 #include "analysis/equilibria.h"
 #include "analysis/hover_curve.h"
 #include "host/model/campaign_loader.h"
+#include "host/model/field_interpolation.h"
 
 namespace eglider {
 namespace {
@@ -43,8 +44,9 @@ double qm_of_charge(double charge_uC) {
 }
 
 const AnalysisModel& default_model() {
-  static const AnalysisModel model =
-      make_analysis_model(load_campaign_file(EGLIDER_SOURCE_DIR "/campaigns/default.toml"));
+  // As the analysis commands resolve it: tricubic-phi unless the campaign names a scheme.
+  static const AnalysisModel model = make_analysis_model(with_analysis_interpolation(
+      load_campaign_file(EGLIDER_SOURCE_DIR "/campaigns/default.toml"), std::nullopt));
   return model;
 }
 

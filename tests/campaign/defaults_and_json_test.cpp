@@ -202,8 +202,9 @@ TEST_CASE("campaign_to_json writes field keys and vector list values as in the f
   CHECK(json["dispersion"][0]["values"] == nlohmann::json{{0.0, 0.0, 0.0}, {1e-3, 0.0, 0.0}});
 }
 
-TEST_CASE("field.interpolation defaults to trilinear-e, and the analyses' option overrides it",
-          "[campaign]") {
+TEST_CASE(
+    "field.interpolation defaults to trilinear-e, the analyses take tricubic-phi unless named",
+    "[campaign]") {
   const auto synthetic = [](testing::CampaignToml campaign) {
     return parse_campaign_toml(
         campaign.set("field", {{"source", "synthetic"}, {"model", "pic-like"}}).str(), "x.toml");
@@ -211,14 +212,14 @@ TEST_CASE("field.interpolation defaults to trilinear-e, and the analyses' option
   const CampaignSettings dispersion = synthetic(minimal());
   CHECK(dispersion.field.interpolation == FieldInterpolationChoice::kTrilinearE);
   CHECK(campaign_to_json(dispersion)["field"]["interpolation"] == "trilinear-e");
-  // A basin map too, until the consistent scheme's Hessian is continuous (docs/interpolation.md).
+  // A basin map propagates: it keeps trilinear-e too.
   CHECK(load_campaign_file(std::string(EGLIDER_SOURCE_DIR) + "/campaigns/basin-default.toml")
             .field.interpolation == FieldInterpolationChoice::kTrilinearE);
-  // An analysis takes the campaign's scheme unless the command's option names one.
+  // An analysis takes tricubic-phi unless the file names a scheme; the command's option wins.
   CHECK(with_analysis_interpolation(dispersion, std::nullopt).field.interpolation ==
-        FieldInterpolationChoice::kTrilinearE);
-  CHECK(with_analysis_interpolation(dispersion, FieldInterpolationChoice::kTricubicPhi)
-            .field.interpolation == FieldInterpolationChoice::kTricubicPhi);
+        FieldInterpolationChoice::kTricubicPhi);
+  CHECK(with_analysis_interpolation(dispersion, FieldInterpolationChoice::kTrilinearE)
+            .field.interpolation == FieldInterpolationChoice::kTrilinearE);
   const CampaignSettings named = parse_campaign_toml(
       minimal()
           .set("field",

@@ -1,6 +1,7 @@
-// The tricubic interpolant of phi (kernels/fields/tricubic.h): E = -grad phi and grad E = -grad
-// grad phi of the one interpolant (against finite differences), C1 across cell faces,
-// exactness on quadratics, the mirror planes, and its convergence order on the analytic
+// The tricubic Hermite interpolant of phi and E (kernels/fields/tricubic.h,
+// fields/tricubic_nodes.h): it takes the stored phi and E at the nodes; E = -grad phi and grad E =
+// -grad grad phi of the one interpolant (against finite differences); C1 across cell faces;
+// exactness on cubics; the mirror planes; and its convergence order on the analytic
 // debye-sphere field.
 #include <catch2/catch.hpp>
 
@@ -13,6 +14,7 @@
 #include "fields/field_loader.h"
 #include "fields/synthetic/debye_sphere_model.h"
 #include "fields/synthetic/synthetic_grid.h"
+#include "fields/tricubic_nodes.h"
 #include "kernels/fields/tricubic_grid_field.h"
 
 namespace eglider {
@@ -20,8 +22,17 @@ namespace {
 
 using Potential = std::function<double(Vec3)>;
 
+// -d phi / d(axis) by the five-point difference over 1e-3 m: exact for polynomials of degree 4,
+// else in error by ~1e-13 |phi^(5)| (negligible against every tolerance below).
+double minus_derivative(const Potential& phi, Vec3 r, Vec3 along) {
+  const double d = 1e-3;
+  return -(phi(r - 2.0 * d * along) - 8.0 * phi(r - d * along) + 8.0 * phi(r + d * along) -
+           phi(r + 2.0 * d * along)) /
+         (12.0 * d);
+}
+
 // A grid whose RIC box is [lo, lo + h (n - 1)] per axis (body centre at the RIC origin), with
-// phi(r) at every node; the stored E is left zero, which the tricubic sampler never reads.
+// phi(r) and E = -grad phi at every node.
 FieldData potential_grid(const int (&n)[3], Vec3 lo_m, double h_m, FieldSymmetry symmetry,
                          const Potential& phi) {
   FieldData field;
@@ -36,9 +47,14 @@ FieldData potential_grid(const int (&n)[3], Vec3 lo_m, double h_m, FieldSymmetry
   field.nodes.assign(4ull * n[0] * n[1] * n[2], 0.0);
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i)
-        field.nodes[4ull * (i + n[0] * (j + static_cast<long long>(n[1]) * k)) + 3] =
-            phi(lo_m + Vec3{h_m * i, h_m * j, h_m * k});
+      for (int i = 0; i < n[0]; ++i) {
+        const Vec3 r = lo_m + Vec3{h_m * i, h_m * j, h_m * k};
+        double* node = &field.nodes[4ull * (i + n[0] * (j + static_cast<long long>(n[1]) * k))];
+        node[0] = minus_derivative(phi, r, {1.0, 0.0, 0.0});
+        node[1] = minus_derivative(phi, r, {0.0, 1.0, 0.0});
+        node[2] = minus_derivative(phi, r, {0.0, 0.0, 1.0});
+        node[3] = phi(r);
+      }
   return field;
 }
 
@@ -65,8 +81,9 @@ TEST_CASE("tricubic-phi: E is minus the gradient of the interpolated phi, grad E
   for (FieldSymmetry symmetry : {FieldSymmetry::kNone, FieldSymmetry::kQuarterYZ}) {
     const bool quarter = symmetry == FieldSymmetry::kQuarterYZ;
     const Vec3 lo = quarter ? Vec3{-6.5, 0.0, 0.0} : Vec3{-6.5, -5.0, -4.0};
-    const FieldData field = potential_grid(n, lo, 1.0, symmetry, wavy_potential);
-    const TricubicGridField f = tricubic_view(field.view());
+    const TricubicNodes nodes =
+        make_tricubic_nodes(potential_grid(n, lo, 1.0, symmetry, wavy_potential));
+    const TricubicGridField f = nodes.view();
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> ux(-6.0, 6.0), uy(-4.5, 4.5), uz(-3.5, 3.5);
     const double d = 1e-5;
@@ -110,12 +127,40 @@ TEST_CASE("tricubic-phi: E is minus the gradient of the interpolated phi, grad E
   }
 }
 
+TEST_CASE("tricubic-phi takes the stored phi and E at every node, mirrored grids included",
+          "[fields][tricubic]") {
+  const int n[3] = {7, 6, 5};
+  for (FieldSymmetry symmetry : {FieldSymmetry::kNone, FieldSymmetry::kQuarterYZ}) {
+    const FieldData field = potential_grid(n, {-3.0, 0.0, 0.0}, 0.5, symmetry, wavy_potential);
+    const TricubicNodes nodes = make_tricubic_nodes(field);
+    const bool quarter = symmetry == FieldSymmetry::kQuarterYZ;
+    double worst_phi = 0.0, worst_e = 0.0;
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const double* stored = &field.nodes[4 * (i + n[0] * (j + n[1] * k))];
+          const FieldSample s =
+              nodes.view().sample(Vec3{-3.0, 0.0, 0.0} + 0.5 * Vec3{1.0 * i, 1.0 * j, 1.0 * k});
+          worst_phi = std::max(worst_phi, std::fabs(s.potential_V - stored[3]));
+          worst_e = std::max(worst_e, std::fabs(s.e_field_V_m.x - stored[0]));
+          // phi is even across a mirror plane: the normal component is 0 on it, whatever the
+          // file holds there.
+          const double e_y = quarter && j == 0 ? 0.0 : stored[1];
+          const double e_z = quarter && k == 0 ? 0.0 : stored[2];
+          worst_e = std::max(
+              {worst_e, std::fabs(s.e_field_V_m.y - e_y), std::fabs(s.e_field_V_m.z - e_z)});
+        }
+    CHECK(worst_phi < 1e-14);  // phi of order 5 V: the stored value times weights 1 and 0
+    CHECK(worst_e < 1e-14);
+  }
+}
+
 TEST_CASE("tricubic-phi: phi and E are continuous across cell faces, the Hessian is not",
           "[fields][tricubic]") {
   const int n[3] = {10, 10, 10};
-  const FieldData field =
-      potential_grid(n, {-4.5, -4.5, -4.5}, 1.0, FieldSymmetry::kNone, wavy_potential);
-  const TricubicGridField f = tricubic_view(field.view());
+  const TricubicNodes nodes = make_tricubic_nodes(
+      potential_grid(n, {-4.5, -4.5, -4.5}, 1.0, FieldSymmetry::kNone, wavy_potential));
+  const TricubicGridField f = nodes.view();
   const double d = 1e-9;  // m either side of the face
   double worst_phi = 0.0, worst_e = 0.0, largest_hessian_jump = 0.0;
   for (int a = 0; a < 3; ++a)
@@ -137,85 +182,108 @@ TEST_CASE("tricubic-phi: phi and E are continuous across cell faces, the Hessian
   CHECK(worst_phi < 2e-8);
   CHECK(worst_e < 1e-8);
   // C1, not C2: the second derivative does jump (which the test of C1 would not see).
-  CHECK(largest_hessian_jump > 1e-3);
+  CHECK(largest_hessian_jump > 1e-4);
 }
 
-// phi = c + b.r + 1/2 r.A r: the Catmull-Rom slopes of a quadratic are exact, and so is the
-// quadratic extrapolation beyond the outer faces, so the interpolant is the quadratic itself.
-struct Quadratic {
-  double c, b[3], a[3][3];
-  double phi(Vec3 r) const {
-    const double x[3] = {r.x, r.y, r.z};
-    double v = c;
-    for (int p = 0; p < 3; ++p) {
-      v += b[p] * x[p];
-      for (int q = 0; q < 3; ++q)
-        v += 0.5 * a[p][q] * x[p] * x[q];
-    }
-    return v;
+// A polynomial of total degree up to 3 (20 terms). The Hermite cubic spans it, its E is what the
+// nodes store, and every difference that makes the mixed derivatives (central, and second-order
+// one-sided at the faces) is exact on it, so the interpolant is the polynomial itself.
+struct Cubic {
+  double a[4][4][4];  // a[i][j][k] multiplies x^i y^j z^k, i + j + k <= 3
+  static double power(double x, int n, int derivative) {
+    if (n < derivative)
+      return 0.0;
+    double c = 1.0;
+    for (int d = 0; d < derivative; ++d)
+      c *= n - d;
+    return c * std::pow(x, n - derivative);
   }
-  double e(Vec3 r, int p) const {
-    const double x[3] = {r.x, r.y, r.z};
-    double g = b[p];
-    for (int q = 0; q < 3; ++q)
-      g += a[p][q] * x[q];
-    return -g;
+  // d^(dx + dy + dz) phi / dx^dx dy^dy dz^dz at r.
+  double derivative(Vec3 r, int dx, int dy, int dz) const {
+    double v = 0.0;
+    for (int i = 0; i <= 3; ++i)
+      for (int j = 0; i + j <= 3; ++j)
+        for (int k = 0; i + j + k <= 3; ++k)
+          v += a[i][j][k] * power(r.x, i, dx) * power(r.y, j, dy) * power(r.z, k, dz);
+    return v;
   }
 };
 
-void check_reproduces(const Quadratic& q, const TricubicGridField& f,
-                      const std::vector<Vec3>& points) {
+Cubic random_cubic(unsigned seed) {
+  Cubic c{};
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& plane : c.a)
+    for (auto& row : plane)
+      for (double& x : row)
+        x = u(rng);
+  return c;
+}
+
+void check_reproduces(const Cubic& q, const TricubicGridField& f, const std::vector<Vec3>& points) {
+  // Values are of order 10 on the boxes below; 1e-10 relative covers the five-point E's rounding.
   for (Vec3 r : points) {
     const FieldGradientSample s = f.sample_with_gradient(r);
     REQUIRE(s.value.inside_domain);
-    CHECK(s.value.potential_V == Approx(q.phi(r)).margin(1e-12));
+    CHECK(s.value.potential_V == Approx(q.derivative(r, 0, 0, 0)).epsilon(1e-10).margin(1e-9));
     for (int p = 0; p < 3; ++p) {
-      CHECK(component(s.value.e_field_V_m, p) == Approx(q.e(r, p)).margin(1e-12));
-      for (int k = 0; k < 3; ++k)
-        CHECK(s.grad_e_V_m2.m[p][k] == Approx(-q.a[p][k]).margin(1e-11));
+      const int dp[3] = {p == 0, p == 1, p == 2};
+      CHECK(component(s.value.e_field_V_m, p) ==
+            Approx(-q.derivative(r, dp[0], dp[1], dp[2])).epsilon(1e-9).margin(1e-9));
+      for (int k = 0; k < 3; ++k) {
+        const int d[3] = {dp[0] + (k == 0), dp[1] + (k == 1), dp[2] + (k == 2)};
+        CHECK(s.grad_e_V_m2.m[p][k] ==
+              Approx(-q.derivative(r, d[0], d[1], d[2])).epsilon(1e-8).margin(1e-8));
+      }
     }
   }
 }
 
-TEST_CASE("tricubic-phi reproduces quadratics exactly, up to the outer faces",
-          "[fields][tricubic]") {
-  const Quadratic q{
-      1.5, {0.3, -0.2, 0.7}, {{0.04, -0.01, 0.02}, {-0.01, -0.06, 0.008}, {0.02, 0.008, 0.02}}};
+TEST_CASE("tricubic-phi reproduces cubics exactly, up to the outer faces", "[fields][tricubic]") {
+  const Cubic q = random_cubic(11);
+  const Potential phi = [&](Vec3 r) { return q.derivative(r, 0, 0, 0); };
   const int n[3] = {9, 7, 6};
-  const FieldData field = potential_grid(n, {-4.0, -3.0, -2.5}, 1.0, FieldSymmetry::kNone,
-                                         [&](Vec3 r) { return q.phi(r); });
+  const TricubicNodes nodes =
+      make_tricubic_nodes(potential_grid(n, {-2.0, -1.5, -1.25}, 0.5, FieldSymmetry::kNone, phi));
   // Interior cells, the first and last cell of every axis, and points on the outer faces.
-  check_reproduces(q, tricubic_view(field.view()),
-                   {{0.3, -0.7, 1.1},
-                    {-3.9, 2.95, -2.4},
-                    {3.99, -2.9, 2.5},
-                    {4.0, 3.0, -2.5},
-                    {-4.0, -3.0, 2.5},
-                    {-3.5, 0.0, 0.25}});
-  SECTION("an axis of only 2 nodes extrapolates linearly: exact for phi linear along it") {
-    const Quadratic flat_z{
-        1.0, {0.2, 0.1, -0.4}, {{0.03, 0.01, 0.0}, {0.01, -0.02, 0.0}, {0, 0, 0}}};
+  check_reproduces(q, nodes.view(),
+                   {{0.3, -0.7, 0.6},
+                    {-1.95, 1.45, -1.2},
+                    {1.99, -1.4, 1.25},
+                    {2.0, 1.5, -1.25},
+                    {-2.0, -1.5, 1.25},
+                    {-1.75, 0.0, 0.125}});
+  SECTION("an axis of 2 nodes: exact while the mixed terms are linear along it") {
+    // First differences along z are exact for the x and y slopes when they are linear in z.
+    Cubic thin_q = random_cubic(12);
+    for (int i = 0; i <= 3; ++i)
+      for (int j = 0; i + j <= 3; ++j)
+        for (int k = 2; i + j + k <= 3; ++k)
+          if (i + j > 0)
+            thin_q.a[i][j][k] = 0.0;
     const int thin[3] = {6, 5, 2};
-    const FieldData slab = potential_grid(thin, {-2.5, -2.0, -0.5}, 1.0, FieldSymmetry::kNone,
-                                          [&](Vec3 r) { return flat_z.phi(r); });
-    check_reproduces(flat_z, tricubic_view(slab.view()),
-                     {{0.3, -0.7, 0.1}, {-2.4, 1.95, -0.5}, {2.5, 2.0, 0.5}});
+    const TricubicNodes slab =
+        make_tricubic_nodes(potential_grid(thin, {-1.25, -1.0, -0.5}, 0.5, FieldSymmetry::kNone,
+                                           [&](Vec3 r) { return thin_q.derivative(r, 0, 0, 0); }));
+    check_reproduces(thin_q, slab.view(),
+                     {{0.3, -0.7, -0.3}, {-1.2, 0.95, -0.5}, {1.25, 1.0, 0.0}});
   }
 }
 
 TEST_CASE("tricubic-phi on a mirrored grid equals the interpolant of the whole symmetric grid",
           "[fields][tricubic]") {
-  // phi even in y and z. The quarter grid stores y, z >= 0; across each mirror plane its stencil
-  // reads the mirrored nodes, so it must agree with the same interpolation on the unfolded grid
-  // (which has real nodes there) to rounding, on both sides of the planes, with E_y, E_z odd.
+  // phi even in y and z. The quarter grid stores y, z >= 0; its differences across each mirror
+  // plane read the mirrored nodes, so it must agree with the same interpolation on the unfolded
+  // grid (which has real nodes there) to rounding, on both sides of the planes, with E_y, E_z odd.
   const Potential even = [](Vec3 r) {
     return 4.0 * std::cos(0.4 * r.y) * std::exp(-0.1 * r.z * r.z) * std::sin(0.3 * r.x + 1.0);
   };
   const int half[3] = {8, 6, 5}, whole[3] = {8, 11, 9};
-  const FieldData quarter =
-      potential_grid(half, {-3.5, 0.0, 0.0}, 1.0, FieldSymmetry::kQuarterYZ, even);
-  const FieldData full = potential_grid(whole, {-3.5, -5.0, -4.0}, 1.0, FieldSymmetry::kNone, even);
-  const TricubicGridField fq = tricubic_view(quarter.view()), ff = tricubic_view(full.view());
+  const TricubicNodes quarter = make_tricubic_nodes(
+      potential_grid(half, {-3.5, 0.0, 0.0}, 1.0, FieldSymmetry::kQuarterYZ, even));
+  const TricubicNodes full = make_tricubic_nodes(
+      potential_grid(whole, {-3.5, -5.0, -4.0}, 1.0, FieldSymmetry::kNone, even));
+  const TricubicGridField fq = quarter.view(), ff = full.view();
   double worst = 0.0;
   for (Vec3 r : {Vec3{0.2, 0.3, 0.4}, Vec3{-1.3, -0.45, 0.9}, Vec3{2.1, 0.7, -0.05},
                  Vec3{0.0, -3.3, -2.7}, Vec3{1.7, 1e-9, -1e-9}, Vec3{-3.0, -0.999, 0.5}}) {
@@ -226,7 +294,7 @@ TEST_CASE("tricubic-phi on a mirrored grid equals the interpolant of the whole s
       for (int k = 0; k < 3; ++k)
         worst = std::max(worst, std::fabs(a.grad_e_V_m2.m[p][k] - b.grad_e_V_m2.m[p][k]));
   }
-  CHECK(worst < 1e-13);
+  CHECK(worst < 1e-12);  // the five-point E of the two grids differs by rounding
   SECTION("on a mirror plane the normal component vanishes exactly") {
     const FieldSample s = fq.sample({0.7, 0.0, 1.3});
     CHECK(s.e_field_V_m.y == 0.0);
@@ -239,7 +307,8 @@ TEST_CASE("tricubic-phi outside the stored domain is the zero field, as trilinea
   const int n[3] = {5, 5, 5};
   const FieldData field =
       potential_grid(n, {-2.0, 0.0, 0.0}, 1.0, FieldSymmetry::kMirrorY, wavy_potential);
-  const TricubicGridField f = tricubic_view(field.view());
+  const TricubicNodes nodes = make_tricubic_nodes(field);
+  const TricubicGridField f = nodes.view();
   for (Vec3 r : {Vec3{2.5, 1.0, 1.0}, Vec3{0.0, -4.5, 1.0}, Vec3{0.0, 1.0, -0.1}}) {
     const FieldGradientSample s = f.sample_with_gradient(r);
     CHECK_FALSE(s.value.inside_domain);
@@ -258,8 +327,9 @@ struct Errors {
 
 Errors debye_sphere_errors(const DebyeSphereModel& model, double h_m) {
   const std::array<double, 6> extent{-44.0, -16.0, -12.0, 12.0, -12.0, 12.0};
-  const FieldData field = generate_synthetic_field(model, full_domain_grid(extent, h_m));
-  const TricubicGridField f = tricubic_view(field.view());
+  const TricubicNodes nodes =
+      make_tricubic_nodes(generate_synthetic_field(model, full_domain_grid(extent, h_m)));
+  const TricubicGridField f = nodes.view();
   Errors worst{0.0, 0.0, 0.0};
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> ux(-38.0, -22.0), uyz(-6.0, 6.0);
@@ -281,11 +351,12 @@ Errors debye_sphere_errors(const DebyeSphereModel& model, double h_m) {
   return worst;
 }
 
-TEST_CASE("tricubic-phi converges on the analytic debye-sphere field: phi O(h^3), E O(h^2)",
+TEST_CASE("tricubic-phi converges on the analytic debye-sphere field: phi O(h^4), E O(h^3)",
           "[fields][tricubic]") {
-  // Catmull-Rom: the interpolation error is O(h^3) (the FD node slopes are second order), the
-  // gradient O(h^2) and the Hessian O(h). Measured from h = 1 m to 0.5 m to 0.25 m: orders about
-  // 3.0, 2.0 and 1.0 (printed below); asserted with a margin of 0.4.
+  // Cubic Hermite interpolation with exact slopes: error O(h^4) in the value, O(h^3) in the
+  // gradient, O(h^2) in the Hessian; the mixed derivatives, second-order differences of E,
+  // enter multiplied by h^2, so they keep these orders. Measured from h = 1 m to 0.5 m to 0.25 m
+  // (printed below); asserted with a margin of 0.6.
   const DebyeSphereModel model(nlohmann::json::object(), 14.0);
   const double spacings[3] = {1.0, 0.5, 0.25};
   Errors e[3];
@@ -299,9 +370,9 @@ TEST_CASE("tricubic-phi converges on the analytic debye-sphere field: phi O(h^3)
               << " -> " << e[i + 1].phi_V << " V, E " << e[i].e_V_m << " -> " << e[i + 1].e_V_m
               << " V/m, grad E " << e[i].grad_e_V_m2 << " -> " << e[i + 1].grad_e_V_m2
               << " V/m^2; orders " << order_phi << ", " << order_e << ", " << order_grad);
-    CHECK(order_phi > 2.6);
-    CHECK(order_e > 1.6);
-    CHECK(order_grad > 0.6);
+    CHECK(order_phi > 3.4);
+    CHECK(order_e > 2.4);
+    CHECK(order_grad > 1.4);
     WARN("orders phi " << order_phi << ", E " << order_e << ", grad E " << order_grad);
   }
 }

@@ -57,9 +57,13 @@ eglider_cli_case(equilibria_very_wide_region_warns CODE 0
                       --region -60000,60000,-600,600,-600,600
                  STDERR "warning: --region: 64 seeds per axis lie 1875 m apart, coarser than the default region's 7 m")
 
-# The interpolation scheme: the default is trilinear-e and every output names it;
+# The interpolation scheme: the analyses' default is tricubic-phi and every output names it;
 # --interpolation overrides it, and is refused where there is no grid to interpolate.
+# (campaigns/default.toml names trilinear-e; reference.toml names none.)
 eglider_cli_case(equilibria_interpolation_default CODE 0
+                 ARGS equilibria campaigns/reference.toml --qm 0 --json
+                 STDOUT "\"field\": {.*\"interpolation\": \"tricubic-phi\".*\"convention\"")
+eglider_cli_case(equilibria_interpolation_named CODE 0
                  ARGS equilibria campaigns/default.toml --qm -7.519e-6 --json
                  STDOUT "\"field\": {.*\"interpolation\": \"trilinear-e\".*\"convention\"")
 eglider_cli_case(equilibria_interpolation_table CODE 0

@@ -1,5 +1,5 @@
-// The tricubic-phi field on the GPU against the CPU. Both read the FP64 nodes (device global
-// memory on the GPU, no texture) through the same tricubic_with_gradient, so the campaign's
+// The tricubic-phi field on the GPU against the CPU. Both read the FP64 node derivatives (device
+// global memory on the GPU, no texture) through the same tricubic_with_gradient, so the campaign's
 // trajectories and the zero-velocity map differ only by the order of floating-point contraction.
 #include <catch2/catch.hpp>
 

@@ -24,6 +24,12 @@ EngineSettings make_engine_settings(const CampaignSettings& s) {
   n.field_scale = 1.0;  // the campaign's field.scale is already inside the field's sampler
   n.semi_major_axis_au = s.orbit.semi_major_axis_au;
   n.true_anomaly0_deg = s.orbit.true_anomaly0_deg;
+  const BodyRotationSection& rotation = s.body.rotation;
+  n.spin_axis_ra_deg = rotation.spin_axis_ra_deg;
+  n.spin_axis_dec_deg = rotation.spin_axis_dec_deg;
+  n.prime_meridian_deg = rotation.prime_meridian_deg;
+  n.rotation_rate_deg_per_day = rotation.rate_deg_per_day;
+  n.rotation_epoch_offset_days = s.orbit.epoch_jd - rotation.epoch_jd;
   e.srp_enabled = s.spacecraft.srp == SrpChoice::kCannonball;
   e.flux_1au_W_m2 = s.sun.flux_1au_W_m2;
   const auto& c = s.hold.center_m;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "host/base/did_you_mean.h"
+#include "host/model/campaign_choices.h"
 #include "host/model/dispersion_targets.h"
 #include "host/model/semidefinite_cholesky.h"
 #include "host/model/toml_reader.h"
@@ -252,6 +253,15 @@ DispersionSpec parse_dispersion(const TomlTableReader& r, const CampaignSettings
            "orbit.true_anomaly0_deg has no effect with orbit.model = \"cw\" (the "
            "Clohessy-Wiltshire frame rotates uniformly); remove this table or set orbit.model = "
            "\"full\"");
+  }
+  // Only a spherical-harmonics field turns with the body: a point mass never evaluates the
+  // rotation, and the polyhedron's shape is fixed in RIC.
+  if (spec.target.rfind("body.", 0) == 0 &&
+      nominal.body.gravity != GravityChoice::kSphericalHarmonics) {
+    r.fail("target", fmt::format("{} has no effect with body.gravity = \"{}\" (only a "
+                                 "spherical-harmonics field turns with the body); remove this "
+                                 "table or set body.gravity = \"spherical_harmonics\"",
+                                 spec.target, choice_name(kGravityChoices, nominal.body.gravity)));
   }
   // The field is generated once, at the nominal distance: a drawn distance would move the SRP and
   // the frame but not the plasma it claims to follow.

@@ -33,6 +33,10 @@ constexpr TargetName kTargetNames[] = {
     {DispersionTargetId::kFieldScale, "field.scale"},
     {DispersionTargetId::kSemiMajorAxisAu, "orbit.semi_major_axis_au"},
     {DispersionTargetId::kTrueAnomaly0Deg, "orbit.true_anomaly0_deg"},
+    {DispersionTargetId::kSpinAxisRaDeg, "body.spin_axis_ra_deg"},
+    {DispersionTargetId::kSpinAxisDecDeg, "body.spin_axis_dec_deg"},
+    {DispersionTargetId::kPrimeMeridianDeg, "body.prime_meridian_deg"},
+    {DispersionTargetId::kRotationRateDegPerDay, "body.rotation_rate_deg_per_day"},
 };
 static_assert(sizeof(kTargetNames) / sizeof(kTargetNames[0]) == kDispersionTargetCount,
               "every DispersionTargetId needs its campaign-file name");

@@ -13,6 +13,8 @@ const std::vector<DispersionTarget>& dispersion_targets() {
       {"spacecraft.c_abs", 1},         {"spacecraft.c_spec", 1},
       {"spacecraft.c_diff", 1},        {"field.scale", 1},
       {"orbit.semi_major_axis_au", 1}, {"orbit.true_anomaly0_deg", 1},
+      {"body.spin_axis_ra_deg", 1},    {"body.spin_axis_dec_deg", 1},
+      {"body.prime_meridian_deg", 1},  {"body.rotation_rate_deg_per_day", 1},
   };
   return targets;
 }
@@ -53,6 +55,14 @@ std::vector<double> nominal_value(const CampaignSettings& s, std::string_view ta
     return {s.orbit.semi_major_axis_au};
   if (target == "orbit.true_anomaly0_deg")
     return {s.orbit.true_anomaly0_deg};
+  if (target == "body.spin_axis_ra_deg")
+    return {s.body.rotation.spin_axis_ra_deg};
+  if (target == "body.spin_axis_dec_deg")
+    return {s.body.rotation.spin_axis_dec_deg};
+  if (target == "body.prime_meridian_deg")
+    return {s.body.rotation.prime_meridian_deg};
+  if (target == "body.rotation_rate_deg_per_day")
+    return {s.body.rotation.rate_deg_per_day};
   throw std::logic_error("no nominal value for dispersion target '" + std::string(target) + "'");
 }
 

@@ -32,8 +32,11 @@ std::string file_text(const std::string& path) {
 }
 
 // Units of each dispersion target, in the order of DispersionTargetId.
-constexpr const char* kTargetUnits[kDispersionTargetCount] = {
-    "m", "m s-1", "C", "C kg-1", "kg", "m", "1", "1", "1", "1", "AU", "degree"};
+constexpr const char* kTargetUnits[] = {"m",      "m s-1",  "C",      "C kg-1",      "kg", "m",
+                                        "1",      "1",      "1",      "1",           "AU", "degree",
+                                        "degree", "degree", "degree", "degree day-1"};
+static_assert(sizeof(kTargetUnits) / sizeof(kTargetUnits[0]) == kDispersionTargetCount,
+              "every DispersionTargetId needs its units");
 
 // One per-sample quantity of SampleResult: its dataset, units and meaning.
 struct ResultColumn {

@@ -24,6 +24,11 @@ enum class DispersionTargetId : int {
   kFieldScale,       // multiplier on E and phi
   kSemiMajorAxisAu,  // AU
   kTrueAnomaly0Deg,  // deg
+  // The body's rotational elements (spherical-harmonics gravity only): deg, deg, deg, deg/day.
+  kSpinAxisRaDeg,
+  kSpinAxisDecDeg,
+  kPrimeMeridianDeg,
+  kRotationRateDegPerDay,
   kCount
 };
 constexpr int kDispersionTargetCount = static_cast<int>(DispersionTargetId::kCount);

@@ -19,6 +19,9 @@ struct NominalParameters {
   double field_scale;
   double semi_major_axis_au;
   double true_anomaly0_deg;
+  // The body's rotational elements, for samples that disperse them (docs/physics.md).
+  double spin_axis_ra_deg, spin_axis_dec_deg, prime_meridian_deg, rotation_rate_deg_per_day;
+  double rotation_epoch_offset_days;  // the campaign's t = 0 minus the epoch of W0
 };
 
 struct EngineSettings {

@@ -83,6 +83,17 @@ EGLIDER_HD SampleSetup make_sample_setup(const EngineSettings& s, const SampleDr
     orbit.mean_anomaly0_rad = mean_from_true_anomaly(
         p.scalar(T::kTrueAnomaly0Deg, 0.0) * constants::kPi / 180.0, orbit.eccentricity);
   }
+  // Only spherical-harmonics campaigns draw these (the parser refuses them otherwise), so the
+  // nominal rotation of every other sample is the campaign's, untouched.
+  if (p.dispersed(T::kSpinAxisRaDeg) || p.dispersed(T::kSpinAxisDecDeg) ||
+      p.dispersed(T::kPrimeMeridianDeg) || p.dispersed(T::kRotationRateDegPerDay)) {
+    model.gravity.rotation =
+        make_body_rotation(p.scalar(T::kSpinAxisRaDeg, n.spin_axis_ra_deg),
+                           p.scalar(T::kSpinAxisDecDeg, n.spin_axis_dec_deg),
+                           p.scalar(T::kPrimeMeridianDeg, n.prime_meridian_deg),
+                           p.scalar(T::kRotationRateDegPerDay, n.rotation_rate_deg_per_day),
+                           n.rotation_epoch_offset_days);
+  }
   setup.initial = make_translational_state(p.vector(T::kInitialPosition, n.position_m),
                                            p.vector(T::kInitialVelocity, n.velocity_m_s));
   return setup;

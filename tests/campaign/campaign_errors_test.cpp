@@ -303,7 +303,15 @@ TEST_CASE("dispersion: unknown target or distribution", "[campaign]") {
        "bad.toml:15: dispersion[1].target: unknown target; valid targets: initial.position, "
        "initial.velocity, spacecraft.charge, spacecraft.charge_to_mass, spacecraft.mass, "
        "spacecraft.radius, spacecraft.c_abs, spacecraft.c_spec, spacecraft.c_diff, field.scale, "
-       "orbit.semi_major_axis_au, orbit.true_anomaly0_deg (got \"plasma.density\")"},
+       "orbit.semi_major_axis_au, orbit.true_anomaly0_deg, body.spin_axis_ra_deg, "
+       "body.spin_axis_dec_deg, body.prime_meridian_deg, body.rotation_rate_deg_per_day (got "
+       "\"plasma.density\")"},
+      {with_dispersion("target = \"body.rotation_rate_deg_per_day\"\ndistribution = "
+                       "\"normal\"\nsigma = 0.1"),
+       "bad.toml:15: dispersion[1].target: body.rotation_rate_deg_per_day has no effect with "
+       "body.gravity = \"point\" (only a spherical-harmonics field turns with the body); remove "
+       "this table or set body.gravity = \"spherical_harmonics\" (got "
+       "\"body.rotation_rate_deg_per_day\")"},
       {with_dispersion("target = \"spacecraft.mass\"\ndistribution = \"gaussian\"\nsigma = 1"),
        "bad.toml:16: dispersion[1].distribution: unknown distribution; valid distributions: "
        "normal, uniform, truncated_normal, lognormal, list (got \"gaussian\")"},

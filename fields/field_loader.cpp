@@ -10,12 +10,23 @@
 #include "fields/formats/openpmd_import.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 
 namespace eglider {
 namespace {
 
 bool has_csv_extension(const std::string& path) {
   return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
+}
+
+FieldData read_hdf5_field(const std::string& path) {
+  if (is_native_field_file(path))
+    return read_native_field(path);
+  if (is_openpmd_file(path))
+    return import_openpmd_field(path);
+  throw InputError(path +
+                   ": HDF5 file is neither an eglider field file (root attribute "
+                   "format = \"eglider-field\") nor openPMD (root attribute openPMD)");
 }
 
 }  // namespace
@@ -25,15 +36,8 @@ FieldData load_field_file(const std::string& path, const FieldPlacement& placeme
     throw InputError("cannot open field file '" + path + "'");
   FieldData field;
   if (h5::is_hdf5_file(path)) {
-    if (is_native_field_file(path)) {
-      field = read_native_field(path);
-    } else if (is_openpmd_file(path)) {
-      field = import_openpmd_field(path);
-    } else {
-      throw InputError(path +
-                       ": HDF5 file is neither an eglider field file (root attribute "
-                       "format = \"eglider-field\") nor openPMD (root attribute openPMD)");
-    }
+    // Telling the formats apart reads the file too: all of it is probed at once.
+    read_hdf5_input(path, [&] { field = read_hdf5_field(path); });
   } else if (has_csv_extension(path)) {
     field = import_csv_field(path);
   } else {

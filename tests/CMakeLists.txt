@@ -6,9 +6,10 @@ endif()
 include(Catch)
 
 # Code the tests share: tests/support/ (campaign TOML fixtures; temp_dir.h is header-only).
-add_library(eglider_test_support STATIC support/campaign_fixture.cpp)
+add_library(eglider_test_support STATIC support/campaign_fixture.cpp support/corrupt_hdf5.cpp)
 target_include_directories(eglider_test_support PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_features(eglider_test_support PUBLIC cxx_std_17)
+target_link_libraries(eglider_test_support PUBLIC hdf5::hdf5)
 
 # One Catch2 executable per area; every TEST_CASE becomes a ctest test. --warn NoTests makes an
 # executable whose filter matches nothing fail instead of passing silently.
@@ -38,7 +39,7 @@ eglider_add_catch_test(campaign_tests SOURCES ${EGLIDER_CAMPAIGN_TEST_SOURCES}
 
 file(GLOB EGLIDER_FIELD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fields/*.cpp)
 eglider_add_catch_test(fields_tests SOURCES ${EGLIDER_FIELD_TEST_SOURCES}
-                       LIBRARIES eglider_model)
+                       LIBRARIES eglider_model eglider_test_support)
 
 file(GLOB EGLIDER_DISPERSION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dispersion/*.cpp)
 eglider_add_catch_test(dispersion_tests SOURCES ${EGLIDER_DISPERSION_TEST_SOURCES}

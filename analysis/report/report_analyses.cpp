@@ -8,6 +8,7 @@
 #include "analysis/report/analysis_sweeps.h"
 #include "analysis/report/analysis_zvc.h"
 #include "host/base/errors.h"
+#include "host/base/hdf5_probe.h"
 #include "host/outputs/equilibria_file.h"
 #include "host/outputs/hover_file.h"
 #include "host/outputs/hover_file_reader.h"
@@ -24,7 +25,7 @@ struct SortedFiles {
   std::vector<std::string> zvc, equilibria, hover, sweeps, basin;
 };
 
-void sort_file(const std::string& path, SortedFiles* files) {
+void sort_open_file(const std::string& path, SortedFiles* files) {
   OpenAnalysisFile open;
   try {
     open = open_analysis_file(path);
@@ -55,6 +56,10 @@ void sort_file(const std::string& path, SortedFiles* files) {
   }
 }
 
+void sort_file(const std::string& path, SortedFiles* files) {
+  read_hdf5_input(path, [&] { sort_open_file(path, files); });
+}
+
 }  // namespace
 
 std::vector<ReportSection> analysis_sections(const std::vector<std::string>& analysis_paths,
@@ -64,12 +69,14 @@ std::vector<ReportSection> analysis_sections(const std::vector<std::string>& ana
     sort_file(path, &files);
   }
   if (!results_path.empty()) {
-    OpenAnalysisFile open = open_analysis_file(results_path);
-    const bool listed =
-        std::find(files.basin.begin(), files.basin.end(), results_path) != files.basin.end();
-    if (h5::is_group(open.file, "basin") && !listed) {
-      files.basin.insert(files.basin.begin(), results_path);
-    }
+    read_hdf5_input(results_path, [&] {
+      OpenAnalysisFile open = open_analysis_file(results_path);
+      const bool listed =
+          std::find(files.basin.begin(), files.basin.end(), results_path) != files.basin.end();
+      if (h5::is_group(open.file, "basin") && !listed) {
+        files.basin.insert(files.basin.begin(), results_path);
+      }
+    });
   }
   std::vector<ReportSection> sections;
   if (!files.zvc.empty()) {

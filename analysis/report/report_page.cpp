@@ -12,6 +12,7 @@
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 #include "host/base/output_paths.h"
 #include "host/outputs/results_file_reader.h"
 
@@ -28,9 +29,13 @@ std::string replace_extension(const std::string& path, const char* extension) {
 // Analysis files describe their own field: a synthetic one there makes the page synthetic too.
 bool analysis_field_synthetic(const std::string& path) {
   try {
-    h5::Handle file = h5::open_file_read(path);
-    return h5::has_attribute(file, "field_synthetic") &&
-           h5::read_double_attribute(file, "field_synthetic") != 0.0;
+    bool synthetic = false;
+    read_hdf5_input(path, [&] {
+      h5::Handle file = h5::open_file_read(path);
+      synthetic = h5::has_attribute(file, "field_synthetic") &&
+                  h5::read_double_attribute(file, "field_synthetic") != 0.0;
+    });
+    return synthetic;
   } catch (const InputError&) {
     return false;  // analysis_sections reports the bad file itself
   }

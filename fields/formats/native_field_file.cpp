@@ -8,6 +8,7 @@
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 #include "host/base/output_header.h"
 
 namespace eglider {
@@ -166,18 +167,24 @@ void write_native(const FieldData& field, const std::string& path) {
 bool is_native_field_file(const std::string& path) {
   if (!h5::is_hdf5_file(path))
     return false;
-  h5::Handle file = h5::open_file_read(path);
-  return h5::has_attribute(file, "format") &&
-         h5::read_string_attribute(file, "format") == kNativeFieldFormat;
+  bool native = false;
+  read_hdf5_input(path, [&] {
+    h5::Handle file = h5::open_file_read(path);
+    native = h5::has_attribute(file, "format") &&
+             h5::read_string_attribute(file, "format") == kNativeFieldFormat;
+  });
+  return native;
 }
 
 FieldData read_native_field(const std::string& path) {
   FieldData field;
-  try {
-    field = read_native(path);
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
+  read_hdf5_input(path, [&] {
+    try {
+      field = read_native(path);
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
+  });
   validate_field_data(field, path);
   return field;
 }

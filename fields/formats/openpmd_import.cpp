@@ -15,6 +15,7 @@
 #include "host/base/did_you_mean.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 
 namespace eglider {
 namespace {
@@ -579,24 +580,26 @@ FieldData import_field(const std::string& path, const OpenPmdSelection& selectio
 
 FieldData import_openpmd_field(const std::string& path, const OpenPmdSelection& selection) {
   FieldData field;
-  try {
-    field = import_field(path, selection);
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
+  read_hdf5_input(path, [&] {
+    try {
+      field = import_field(path, selection);
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
+  });
   validate_field_data(field, path);
   return field;
 }
 
 bool is_openpmd_file(const std::string& path) {
-  try {
-    if (!h5::is_hdf5_file(path))
-      return false;
-    const h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    return file.valid() && h5::has_attribute(file, "openPMD");
-  } catch (const std::exception&) {
+  if (!h5::is_hdf5_file(path))
     return false;
-  }
+  bool openpmd = false;
+  read_hdf5_input(path, [&] {
+    const h5::Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    openpmd = file.valid() && h5::has_attribute(file, "openPMD");
+  });
+  return openpmd;
 }
 
 }  // namespace eglider

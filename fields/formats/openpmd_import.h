@@ -18,7 +18,8 @@ struct OpenPmdSelection {
 // caller applies the placement. Throws InputError naming the file and the offending object.
 FieldData import_openpmd_field(const std::string& path, const OpenPmdSelection& selection = {});
 
-// An HDF5 file with the root attribute "openPMD"; false (never throws) for anything else.
+// An HDF5 file with the root attribute "openPMD"; false for anything else, and InputError only
+// where the HDF5 library fails on the file (host/base/hdf5_probe.h).
 bool is_openpmd_file(const std::string& path);
 
 }  // namespace eglider

@@ -1,5 +1,6 @@
-# The host floor: errors and exit codes, the HDF5 layer, atomic files, output headers, choice
-# tables, did-you-mean, shell quoting. Knows nothing of campaigns, fields or physics.
+# The host floor: errors and exit codes, the HDF5 layer and the probe that reads a user's HDF5
+# file in a child process first, atomic files, output headers, choice tables, did-you-mean,
+# shell quoting. Knows nothing of campaigns, fields or physics.
 set(EGLIDER_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h)
 set(EGLIDER_BUILD_INFO_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/build_info.h.in -DOUTPUT=${EGLIDER_BUILD_INFO}

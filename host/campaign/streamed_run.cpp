@@ -12,6 +12,7 @@
 #include "build_info.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 #include "host/campaign/rank_exchange.h"
 #include "host/campaign/ranks.h"
 #include "host/engine/cpu_backend.h"
@@ -36,9 +37,13 @@ SampleRange file_range(const StreamedRunRequest& request) {
 bool is_results_file(const std::string& path) {
   if (!h5::is_hdf5_file(path))
     return false;
-  const h5::Handle file = h5::open_file_read(path);
-  return h5::has_attribute(file, "format") &&
-         h5::read_string_attribute(file, "format") == kResultsFormat;
+  bool results = false;
+  read_hdf5_input(path, [&] {
+    const h5::Handle file = h5::open_file_read(path);
+    results = h5::has_attribute(file, "format") &&
+              h5::read_string_attribute(file, "format") == kResultsFormat;
+  });
+  return results;
 }
 
 ResultsIdentity wanted_identity(const CampaignSettings& settings, const FieldData* field,
@@ -274,14 +279,16 @@ StreamedRun run_streamed_campaign(const CampaignSettings& settings,
   result.already_complete = ranks.broadcast(result.already_complete ? 1 : 0) != 0;
   if (result.already_complete) {
     if (ranks.is_root()) {
-      const h5::Handle file = h5::open_file_read(request.output);
-      const h5::Handle summary = h5::open_group(file, "summary");
-      for (int k = 0; k < kSampleOutcomeCount; ++k) {
-        counts[k] = static_cast<long long>(h5::read_double_attribute(
-            summary, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k))));
-      }
+      read_hdf5_input(request.output, [&] {
+        const h5::Handle file = h5::open_file_read(request.output);
+        const h5::Handle summary = h5::open_group(file, "summary");
+        for (int k = 0; k < kSampleOutcomeCount; ++k) {
+          counts[k] = static_cast<long long>(h5::read_double_attribute(
+              summary, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k))));
+        }
+        result.info.runtime_s = h5::read_double_attribute(summary, "runtime_s");
+      });
       result.summary = summary_from_counts(counts);
-      result.info.runtime_s = h5::read_double_attribute(summary, "runtime_s");
       result.resumed_from = range.count;
     }
     return result;

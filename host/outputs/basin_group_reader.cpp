@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "host/base/errors.h"
+#include "host/base/hdf5_probe.h"
 
 namespace eglider {
 namespace {
@@ -12,9 +13,7 @@ namespace {
 constexpr hsize_t kMostEquilibria = 100000;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-}  // namespace
-
-BasinFile read_basin(const std::string& path, hsize_t most_nodes_per_axis) {
+BasinFile read_basin_contents(const std::string& path, hsize_t most_nodes_per_axis) {
   OpenAnalysisFile open = open_analysis_file(path);
   BasinFile b;
   b.info = open.info;
@@ -118,6 +117,14 @@ BasinFile read_basin(const std::string& path, hsize_t most_nodes_per_axis) {
     b.equilibria.push_back({positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]});
     b.equilibrium_classes.push_back(class_code(eq_classes[k]));
   }
+  return b;
+}
+
+}  // namespace
+
+BasinFile read_basin(const std::string& path, hsize_t most_nodes_per_axis) {
+  BasinFile b;
+  read_hdf5_input(path, [&] { b = read_basin_contents(path, most_nodes_per_axis); });
   return b;
 }
 

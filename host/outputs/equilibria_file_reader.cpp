@@ -3,15 +3,14 @@
 #include <cmath>
 
 #include "host/base/errors.h"
+#include "host/base/hdf5_probe.h"
 
 namespace eglider {
 namespace {
 
 constexpr hsize_t kMostEquilibria = 100000;
 
-}  // namespace
-
-EquilibriaFile read_equilibria(const std::string& path) {
+EquilibriaFile read_equilibria_contents(const std::string& path) {
   OpenAnalysisFile open = open_analysis_file(path);
   EquilibriaFile f;
   f.info = open.info;
@@ -53,6 +52,14 @@ EquilibriaFile read_equilibria(const std::string& path) {
                       stable_1d[k] == 1.0,
                       modes[k]});
   }
+  return f;
+}
+
+}  // namespace
+
+EquilibriaFile read_equilibria(const std::string& path) {
+  EquilibriaFile f;
+  read_hdf5_input(path, [&] { f = read_equilibria_contents(path); });
   return f;
 }
 

@@ -5,6 +5,7 @@
 
 #include "analysis/hover_curve.h"
 #include "host/base/errors.h"
+#include "host/base/hdf5_probe.h"
 
 namespace eglider {
 namespace {
@@ -75,7 +76,9 @@ bool has_hover_sweeps(hid_t file) {
   return false;
 }
 
-HoverFile read_hover_file(const std::string& path) {
+namespace {
+
+HoverFile read_hover_contents(const std::string& path) {
   OpenAnalysisFile open = open_analysis_file(path);
   HoverFile f;
   f.info = open.info;
@@ -107,6 +110,14 @@ HoverFile read_hover_file(const std::string& path) {
       f.sweeps.push_back(read_sweep(open.file, kind, n));
     }
   }
+  return f;
+}
+
+}  // namespace
+
+HoverFile read_hover_file(const std::string& path) {
+  HoverFile f;
+  read_hdf5_input(path, [&] { f = read_hover_contents(path); });
   return f;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "host/base/errors.h"
+#include "host/base/hdf5_probe.h"
 
 namespace eglider {
 namespace {
@@ -24,9 +25,7 @@ void require(bool ok, const std::string& what) {
   }
 }
 
-}  // namespace
-
-OpenAnalysisFile open_analysis_file(const std::string& path) {
+OpenAnalysisFile open_header(const std::string& path) {
   OpenAnalysisFile open;
   open.file = h5::open_file_read(path);
   AnalysisFileInfo& info = open.info;
@@ -49,6 +48,14 @@ OpenAnalysisFile open_analysis_file(const std::string& path) {
   }
   info.field_synthetic = h5::has_attribute(open.file, "field_synthetic") &&
                          h5::read_double_attribute(open.file, "field_synthetic") != 0.0;
+  return open;
+}
+
+}  // namespace
+
+OpenAnalysisFile open_analysis_file(const std::string& path) {
+  OpenAnalysisFile open;
+  read_hdf5_input(path, [&] { open = open_header(path); });
   return open;
 }
 

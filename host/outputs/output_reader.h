@@ -29,7 +29,8 @@ struct OpenAnalysisFile {
 };
 
 // InputError naming the path when it is not an HDF5 file, has no format attribute or a
-// format_version other than 1.
+// format_version other than 1. Only these root attributes are probed (host/base/hdf5_probe.h):
+// a caller that reads on from the file does it all inside read_hdf5_input.
 OpenAnalysisFile open_analysis_file(const std::string& path);
 
 // A map as the report shows it, read at every stride-th node: the first column at x_first, the

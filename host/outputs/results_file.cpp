@@ -15,6 +15,7 @@
 #include "host/base/chunk_compression.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 #include "host/base/output_header.h"
 #include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
@@ -235,7 +236,8 @@ void copy_committed(const std::string& path, const std::string& copy_path) {
 ResultsWriter ResultsWriter::reopen(const std::string& path) {
   const std::string copy_path = path + ".resume";
   try {
-    copy_committed(path, copy_path);
+    // The copy reads the whole file: in a child process, so a corrupt one cannot crash the run.
+    run_hdf5_work_isolated({path}, [&] { copy_committed(path, copy_path); });
   } catch (...) {
     std::remove(copy_path.c_str());
     throw;

@@ -9,6 +9,7 @@
 #include "fields/formats/native_field_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 #include "host/outputs/results_file.h"
 
 namespace eglider {
@@ -143,16 +144,7 @@ CampaignResults read_contents(const std::string& path) {
   return r;
 }
 
-}  // namespace
-
-std::string CampaignResults::campaign_name() const {
-  const auto campaign = resolved.find("campaign");
-  if (campaign != resolved.end() && campaign->contains("name") && (*campaign)["name"].is_string())
-    return (*campaign)["name"].get<std::string>();
-  return "unnamed campaign";
-}
-
-ResultsFileState read_results_state(const std::string& path) {
+ResultsFileState read_state(const std::string& path) {
   h5::Handle file = h5::open_file_read(path);
   // Counts and indices are whole numbers from 0 to 2^53 (an attribute past that, NaN or
   // fractional, is refused before any conversion to an integer, which would be undefined).
@@ -203,7 +195,7 @@ ResultsFileState read_results_state(const std::string& path) {
   return state;
 }
 
-void require_results_file(const std::string& path, bool allow_incomplete) {
+void check_results_file(const std::string& path, bool allow_incomplete) {
   h5::Handle file;
   try {
     file = h5::open_file_read(path);
@@ -240,13 +232,36 @@ void require_results_file(const std::string& path, bool allow_incomplete) {
   }
 }
 
+}  // namespace
+
+std::string CampaignResults::campaign_name() const {
+  const auto campaign = resolved.find("campaign");
+  if (campaign != resolved.end() && campaign->contains("name") && (*campaign)["name"].is_string())
+    return (*campaign)["name"].get<std::string>();
+  return "unnamed campaign";
+}
+
+ResultsFileState read_results_state(const std::string& path) {
+  ResultsFileState state;
+  read_hdf5_input(path, [&] { state = read_state(path); });
+  return state;
+}
+
+void require_results_file(const std::string& path, bool allow_incomplete) {
+  read_hdf5_input(path, [&] { check_results_file(path, allow_incomplete); });
+}
+
 CampaignResults read_campaign_results(const std::string& path) {
-  require_results_file(path);
-  try {
-    return read_contents(path);
-  } catch (const InputError& e) {
-    throw InputError("'" + path + "': " + e.what());
-  }
+  CampaignResults results;
+  read_hdf5_input(path, [&] {
+    require_results_file(path);
+    try {
+      results = read_contents(path);
+    } catch (const InputError& e) {
+      throw InputError("'" + path + "': " + e.what());
+    }
+  });
+  return results;
 }
 
 }  // namespace eglider

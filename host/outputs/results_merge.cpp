@@ -7,6 +7,7 @@
 #include "host/base/atomic_file.h"
 #include "host/base/errors.h"
 #include "host/base/hdf5.h"
+#include "host/base/hdf5_probe.h"
 #include "host/outputs/results_file.h"
 #include "host/outputs/results_file_reader.h"
 
@@ -125,6 +126,44 @@ void copy_samples(const std::vector<Shard>& shards, hid_t out_file, long long to
   }
 }
 
+// The merged file at `partial`: the first shard's root attributes, campaign, summary and
+// trajectories, every shard's samples, and the totals over all shards.
+void write_merged(const std::vector<Shard>& shards, const std::string& partial,
+                  const MergedResults& merged, const OutcomeCounts& counts, long long total,
+                  const std::string& command_line) {
+  h5::Handle file = h5::create_streamed_file(partial);
+  {
+    h5::Handle first = h5::open_file_read(shards.front().path);
+    h5::copy_attributes(first, file);
+    h5::copy_object(first, "campaign", file);
+    h5::copy_object(first, "summary", file);
+    // The trajectories are of the campaign's first samples: the shard holding sample 0 has them.
+    if (h5::link_exists(first, "trajectories"))
+      h5::copy_object(first, "trajectories", file);
+  }
+  h5::set_double_attribute(file, "first_sample", 0.0);
+  h5::set_double_attribute(file, "sample_count", static_cast<double>(total));
+  h5::set_double_attribute(file, "committed_samples", static_cast<double>(total));
+  h5::set_double_attribute(file, "shard_index", 0.0);
+  h5::set_double_attribute(file, "shard_count", 1.0);
+  h5::set_double_attribute(file, "chunk_rows", static_cast<double>(kResultsChunkRows));
+  h5::set_string_attribute(file, "command_line", command_line);
+  copy_samples(shards, file, total);
+  h5::Handle summary = h5::open_group(file, "summary");
+  h5::set_double_attribute(summary, "samples", static_cast<double>(total));
+  for (int k = 0; k < kSampleOutcomeCount; ++k) {
+    h5::set_double_attribute(
+        summary, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k)),
+        static_cast<double>(counts[k]));
+  }
+  h5::set_double_attribute(summary, "hold_probability", merged.summary.hold_probability.estimate);
+  H5Adelete(summary, "hold_probability_ci95");
+  h5::write_double_vector_attribute(
+      summary, "hold_probability_ci95",
+      {merged.summary.hold_probability.low, merged.summary.hold_probability.high});
+  h5::set_double_attribute(summary, "runtime_s", merged.runtime_s);
+}
+
 }  // namespace
 
 MergedResults merge_results_files(const std::vector<std::string>& paths, const std::string& out,
@@ -148,48 +187,22 @@ MergedResults merge_results_files(const std::vector<std::string>& paths, const s
   merged.shards = static_cast<int>(shards.size());
   OutcomeCounts counts{};
   for (const Shard& shard : shards) {
-    h5::Handle file = h5::open_file_read(shard.path);
-    h5::Handle summary = h5::open_group(file, "summary");
-    for (int k = 0; k < kSampleOutcomeCount; ++k) {
-      counts[k] += static_cast<long long>(h5::read_double_attribute(
-          summary, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k))));
-    }
-    merged.runtime_s += h5::read_double_attribute(summary, "runtime_s");
+    read_hdf5_input(shard.path, [&] {
+      h5::Handle file = h5::open_file_read(shard.path);
+      h5::Handle summary = h5::open_group(file, "summary");
+      for (int k = 0; k < kSampleOutcomeCount; ++k) {
+        counts[k] += static_cast<long long>(h5::read_double_attribute(
+            summary, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k))));
+      }
+      merged.runtime_s += h5::read_double_attribute(summary, "runtime_s");
+    });
   }
   merged.summary = summary_from_counts(counts);
 
+  // The copy reads every shard whole: in a child process, so a corrupt one cannot crash eglider.
   write_via_partial(out, [&](const std::string& partial) {
-    h5::Handle file = h5::create_streamed_file(partial);
-    {
-      h5::Handle first = h5::open_file_read(shards.front().path);
-      h5::copy_attributes(first, file);
-      h5::copy_object(first, "campaign", file);
-      h5::copy_object(first, "summary", file);
-      // The trajectories are of the campaign's first samples: the shard holding sample 0 has them.
-      if (h5::link_exists(first, "trajectories"))
-        h5::copy_object(first, "trajectories", file);
-    }
-    h5::set_double_attribute(file, "first_sample", 0.0);
-    h5::set_double_attribute(file, "sample_count", static_cast<double>(total));
-    h5::set_double_attribute(file, "committed_samples", static_cast<double>(total));
-    h5::set_double_attribute(file, "shard_index", 0.0);
-    h5::set_double_attribute(file, "shard_count", 1.0);
-    h5::set_double_attribute(file, "chunk_rows", static_cast<double>(kResultsChunkRows));
-    h5::set_string_attribute(file, "command_line", command_line);
-    copy_samples(shards, file, total);
-    h5::Handle summary = h5::open_group(file, "summary");
-    h5::set_double_attribute(summary, "samples", static_cast<double>(total));
-    for (int k = 0; k < kSampleOutcomeCount; ++k) {
-      h5::set_double_attribute(
-          summary, std::string("count_") + sample_outcome_name(static_cast<SampleOutcome>(k)),
-          static_cast<double>(counts[k]));
-    }
-    h5::set_double_attribute(summary, "hold_probability", merged.summary.hold_probability.estimate);
-    H5Adelete(summary, "hold_probability_ci95");
-    h5::write_double_vector_attribute(
-        summary, "hold_probability_ci95",
-        {merged.summary.hold_probability.low, merged.summary.hold_probability.high});
-    h5::set_double_attribute(summary, "runtime_s", merged.runtime_s);
+    run_hdf5_work_isolated(
+        paths, [&] { write_merged(shards, partial, merged, counts, total, command_line); });
   });
   return merged;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "host/base/errors.h"
+#include "host/base/hdf5_probe.h"
 
 namespace eglider {
 namespace {
@@ -11,9 +12,7 @@ namespace {
 constexpr int kMostEquilibria = 100000;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-}  // namespace
-
-ZvcFile read_zvc(const std::string& path, hsize_t most_nodes_per_axis) {
+ZvcFile read_zvc_contents(const std::string& path, hsize_t most_nodes_per_axis) {
   OpenAnalysisFile open = open_analysis_file(path);
   ZvcFile z;
   z.info = open.info;
@@ -99,6 +98,14 @@ ZvcFile read_zvc(const std::string& path, hsize_t most_nodes_per_axis) {
                      altitude[k]};
     z.equilibria.push_back(e);
   }
+  return z;
+}
+
+}  // namespace
+
+ZvcFile read_zvc(const std::string& path, hsize_t most_nodes_per_axis) {
+  ZvcFile z;
+  read_hdf5_input(path, [&] { z = read_zvc_contents(path, most_nodes_per_axis); });
   return z;
 }
 

@@ -133,6 +133,10 @@ eglider_cli_case(run_with_trajectories CODE 0
                       --quiet --out ${EGLIDER_CLI_OUT}/trajectories.h5
                  STDOUT "results +.*trajectories.h5" FILE ${EGLIDER_CLI_OUT}/trajectories.h5)
 
+# Writes the corrupt HDF5 files of the hardening cases (tests/support/corrupt_hdf5.h).
+add_executable(eglider_write_corrupt_hdf5 write_corrupt_hdf5.cpp)
+target_link_libraries(eglider_write_corrupt_hdf5 PRIVATE eglider_test_support)
+
 # Each command's cases live in a file of their own.
 file(GLOB EGLIDER_CLI_CASE_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.cmake)
 foreach(case_file ${EGLIDER_CLI_CASE_FILES})

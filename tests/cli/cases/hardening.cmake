@@ -177,3 +177,19 @@ eglider_cli_case(validate_dev_zero CODE 2 ARGS validate /dev/zero
 eglider_cli_case(compare_beyond_memory CODE 2
                  ARGS compare ${EGLIDER_CLI_DATA}/minimal.toml --samples 100000 --max-memory 1M
                  STDERR "--samples 100000 needs [0-9]+ bytes .*memory limit of 1048576 bytes")
+
+# A corrupt HDF5 file that crashes the HDF5 library (1.10.8) inside its parser: read in a child
+# process (host/base/hdf5_probe.h), it is one line naming the file, exit 2, never a crash.
+add_test(NAME cli:corrupt_hdf5_files
+         COMMAND eglider_write_corrupt_hdf5 ${HARD_OUT}/corrupt_field.h5 format eglider-field
+                 ${HARD_OUT}/corrupt_results.h5 format eglider-results)
+set_tests_properties(cli:corrupt_hdf5_files PROPERTIES LABELS cli FIXTURES_SETUP corrupt_hdf5_files)
+set(HARD_CRASHED "the HDF5 library failed reading this file \\(crashed with signal 11, Segmentation fault\\): it is corrupt")
+eglider_cli_case(field_info_corrupt_hdf5 CODE 2 ARGS field info ${HARD_OUT}/corrupt_field.h5
+                 STDERR "^eglider: error: [^\n]*corrupt_field\\.h5: ${HARD_CRASHED}\n$")
+eglider_cli_case(report_corrupt_hdf5 CODE 2
+                 ARGS report ${HARD_OUT}/corrupt_results.h5 --out ${HARD_OUT}/corrupt.html
+                 STDERR "^eglider: error: [^\n]*corrupt_results\\.h5: ${HARD_CRASHED}\n$"
+                 NO_FILE ${HARD_OUT}/corrupt.html)
+set_tests_properties(cli:field_info_corrupt_hdf5 cli:report_corrupt_hdf5
+                     PROPERTIES FIXTURES_REQUIRED corrupt_hdf5_files)

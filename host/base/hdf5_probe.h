@@ -49,8 +49,10 @@ void read_hdf5_input(const std::string& path, const std::function<void()>& read)
 
 // For work that reads HDF5 files and writes a new one (copying a results file's committed
 // samples, merging shards): `work` runs in the child alone, not again here, so the output is
-// written once. Failures as probe_hdf5_input, naming `inputs`; an exception other than
-// InputError in the child is a std::runtime_error with its message here.
+// written once, under the limits for all of `inputs` together. Failures as probe_hdf5_input,
+// naming `inputs`; an exception other than InputError in the child is a std::runtime_error with
+// its message here. Inside a probed read, after disable_hdf5_probe(), or where the system cannot
+// fork, `work` runs here.
 void run_hdf5_work_isolated(const std::vector<std::string>& inputs,
                             const std::function<void()>& work);
 

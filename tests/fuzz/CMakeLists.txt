@@ -66,10 +66,10 @@ set_tests_properties(fuzz:seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds
 
 # A few seconds per target: enough to catch a loader change that crashes on its own shipped
 # files or their first mutations; the long runs are scripts/fuzz.sh. The raw-byte HDF5 targets
-# only replay their seeds here: mutated HDF5 bytes reach faults of the HDF5 library itself (hangs,
-# absurd allocations) within a few hundred inputs (docs/fuzzing.md), which would make CI fail at
-# random for no change of eglider's. The structured targets write only well-formed files, so
-# they mutate (from the empty input, a valid file).
+# only replay their seeds here: their mutants soon reach inputs the HDF5 library loops on, each
+# costing the probe's whole time (host/base/hdf5_probe.h, docs/fuzzing.md), so a few seconds of
+# mutation would test little. The structured targets write only well-formed files, so they
+# mutate (from the empty input, a valid file).
 set(EGLIDER_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds per fuzz target in the ctest smoke run")
 set(EGLIDER_FUZZ_MUTATE campaign csv_field ${EGLIDER_FUZZ_STRUCTURED})
 foreach(target IN LISTS EGLIDER_FUZZ_TARGETS)

@@ -1,7 +1,7 @@
 #pragma once
 // Spherical-harmonics coefficient files (docs/gravity.md): eglider's own text format and the
-// ICGEM .gfc format, both read into one coefficient set. Every problem is an InputError of one
-// line naming the file, the line and what is valid.
+// ICGEM .gfc format, both read into one coefficient set, and the writer of eglider's. Every problem
+// is an InputError of one line naming the file, the line and what is valid.
 #include <string>
 #include <vector>
 
@@ -29,5 +29,11 @@ struct HarmonicCoefficientSet {
 HarmonicCoefficientSet load_harmonic_coefficients(const std::string& path);
 HarmonicCoefficientSet parse_eglider_harmonics(const std::string& text, const std::string& path);
 HarmonicCoefficientSet parse_icgem_harmonics(const std::string& text, const std::string& path);
+
+// eglider's format through a .partial file (InputError when it cannot be written): `comment`
+// lines first, each after "# ", then every pair 0 <= m <= n <= degree on a line of its own, the
+// numbers as the shortest text that reads back to the same double.
+void write_eglider_harmonics(const HarmonicCoefficientSet& set, const std::string& path,
+                             const std::vector<std::string>& comment);
 
 }  // namespace eglider

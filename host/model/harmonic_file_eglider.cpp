@@ -1,10 +1,11 @@
 // eglider's coefficient format (docs/gravity.md): '#' comments, the three header lines
 // reference_radius_m R, gm_m3_s2 GM, max_degree N (any order, each once), then one line
-// "n m C S" per coefficient pair; pairs not given are 0.
+// "n m C S" per coefficient pair; pairs not given are 0. The reader and the writer.
 #include <optional>
 
 #include <fmt/format.h>
 
+#include "host/base/atomic_file.h"
 #include "host/model/harmonic_coefficients.h"
 #include "host/model/harmonic_file_lines.h"
 
@@ -77,6 +78,23 @@ HarmonicCoefficientSet parse_eglider_harmonics(const std::string& text, const st
   }
   table.move_into(&set);
   return set;
+}
+
+void write_eglider_harmonics(const HarmonicCoefficientSet& set, const std::string& path,
+                             const std::vector<std::string>& comment) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  for (const std::string& line : comment)
+    out << "# " << line << '\n';
+  // fmt's "{}" is the shortest round-trip form, so a file read back gives the same doubles.
+  out << fmt::format("reference_radius_m {}\ngm_m3_s2 {}\nmax_degree {}\n# n m C S\n",
+                     set.reference_radius_m, set.gm_m3_s2, set.degree);
+  for (int n = 0; n <= set.degree; ++n)
+    for (int m = 0; m <= n; ++m) {
+      const int k = harmonic_index(n, m);
+      out << fmt::format("{} {} {} {}\n", n, m, set.c[k], set.s[k]);
+    }
+  file.commit();
 }
 
 }  // namespace eglider

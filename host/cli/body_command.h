@@ -19,9 +19,13 @@ struct BodyOptions {
   std::string units = "m";
   double density_kg_m3 = 0.0;
   bool json = false;
+  int degree = 0;
+  double gm_m3_s2 = 0.0;
+  double reference_radius_m = 0.0;  // 0: not given, the shape's farthest vertex
 };
 
-// `eglider body generate | info`: shape models eglider writes itself, and what a shape file holds.
+// `eglider body generate | info | harmonics`: shape models eglider writes itself, what a shape
+// file holds, and the spherical-harmonic coefficients of its constant-density polyhedron.
 void add_body_command(CLI::App& app, BodyOptions& options);
 int run_body_command(const CLI::App& app, const BodyOptions& options);
 

@@ -6,6 +6,7 @@
 //   W3      dopri5 with impact / left-field events, per-sample Q/M (hover, divergent, sorted)
 //   W4      W2(b) storing every k-th state (k = 1, 10, 100; none for reference)
 //   engine  the product campaign engines (GpuEngine, run_samples_cpu) on an RK4 default campaign
+//   gravity the same engines on the shipped irregular-body campaigns (polyhedron, harmonics)
 //   cpu     eglider's CPU loop body on all host threads, W1 and W2 (FP64 grid)
 //   odeint  the Boost.Odeint + Thrust peer (bench/peers/), W1 and W2(b)
 // run-all.sh adds the end-to-end `eglider run` timing, the ncu counters and the summary.
@@ -33,7 +34,9 @@
 #include "bench/gpu_workloads.h"
 #include "bench/peers/odeint_thrust.h"
 #include "build_info.h"
+#include "host/model/campaign_loader.h"
 #include "host/model/model_factory.h"
+#include "host/model/shape_store.h"
 
 #ifndef EGLIDER_BENCH_BUILD_TYPE
 #define EGLIDER_BENCH_BUILD_TYPE "unknown"
@@ -66,6 +69,8 @@ struct Options {
   std::vector<long long> w4_every{0, 1, 10, 100};
   double memory_fraction = 0.8;  // of free device memory one run may take
   long long engine_steps = 1000;
+  std::string campaign_dir = "campaigns";  // where the gravity workload finds its campaigns
+  long long gravity_gpu_n = 65536;
   long long check_n = 10000;
   std::string out_path;
 };
@@ -726,6 +731,69 @@ void run_engine(Context& c) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Gravity models: the product engines on the shipped irregular-body campaigns, each made an RK4
+// run of --engine-steps steps of 10 s, so traj-steps/s compares the models' cost per step with
+// the point mass of the engine workload. The record names the facet count or the degree.
+
+void run_gravity(Context& c) {
+  struct Case {
+    const char* variant;
+    const char* file;
+  };
+  const Case cases[] = {
+      {"gravity/polyhedron/contact-binary", "contact-binary-hover.toml"},
+      {"gravity/harmonics-degree4/reference", "reference-harmonics.toml"},
+      {"gravity/harmonics-degree12/contact-binary", "contact-binary-harmonics.toml"}};
+  for (const Case& k : cases) {
+    if (!variant_selected(c, k.variant))
+      continue;
+    CampaignSettings campaign = load_campaign_file(c.o.campaign_dir + "/" + k.file);
+    campaign.propagation.integrator = IntegratorChoice::kRk4;
+    campaign.propagation.step_s = 10.0;
+    campaign.propagation.duration_s = campaign.propagation.step_s * c.o.engine_steps;
+    campaign.propagation.max_steps = c.o.engine_steps + 10;
+    const auto describe = [&](json& j) {
+      j["campaign"] = k.file;
+      j["integrator"] = "rk4";
+      j["steps_per_traj"] = c.o.engine_steps;
+      j["dt_s"] = campaign.propagation.step_s;
+      if (campaign.body.gravity == GravityChoice::kPolyhedron)
+        j["facets"] =
+            load_polyhedron(campaign.body.shape_file, campaign.body.shape_units)->facets.size();
+      if (campaign.body.gravity == GravityChoice::kSphericalHarmonics)
+        j["degree"] = campaign.body.harmonics->degree;
+    };
+    if (c.have_device) {
+      const long long n = c.o.gravity_gpu_n;
+      EngineRunStats s;
+      try {
+        s = run_engine_gpu(campaign, n, c.o.warmup, c.o.repeats);
+        json j = record("gravity", k.variant, "eglider-engine-gpu", n);
+        describe(j);
+        add_measurement(c, j, s.times_s, s.traj_steps, s.traj_steps, 4.0 * s.traj_steps, 0.0);
+        emit(c, j);
+      } catch (const std::exception& e) {
+        emit_skipped(c, "gravity", k.variant, "eglider-engine-gpu", n,
+                     std::string("error: ") + e.what());
+      }
+    }
+    const int threads = c.o.threads > 0 ? c.o.threads : c.cpu.logical_cpus;
+    const long long n_probe = 16LL * threads;
+    const EngineRunStats probe = run_engine_cpu(campaign, n_probe, threads, 0, 1);
+    const double rate = probe.traj_steps / std::max(1e-9, median(probe.times_s));
+    const long long n_cpu = std::clamp<long long>(
+        static_cast<long long>(c.o.cpu_target_s * rate / c.o.engine_steps), n_probe, 1000000);
+    const EngineRunStats s = run_engine_cpu(campaign, n_cpu, threads, 0, c.o.cpu_repeats);
+    json j = record("gravity", k.variant, "eglider-engine-cpu", n_cpu);
+    describe(j);
+    add_measurement(c, j, s.times_s, s.traj_steps, s.traj_steps, 4.0 * s.traj_steps, 0.0);
+    j["warmup"] = 0;  // the calibration probe ran just before
+    j["threads"] = s.threads;
+    emit(c, j);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
 // CPU peer: the CPU backend's loop over the same propagate(), W1 and W2 (FP64 grid in memory).
 
 void run_cpu(Context& c) {
@@ -891,7 +959,7 @@ int run(int argc, char** argv) {
   std::string only, variants, sizes, every;
   CLI::App app{"eglider_bench: issue 7's benchmark suite (docs/performance.md)"};
   app.add_option("--sizes", sizes, "Comma list of N (default 1e3,1e4,1e5,1e6,1e7)");
-  app.add_option("--only", only, "Comma list of workloads: W1,W2,W3,W4,engine,cpu,odeint");
+  app.add_option("--only", only, "Comma list of workloads: W1,W2,W3,W4,engine,gravity,cpu,odeint");
   app.add_option("--variant", variants, "Comma list of exact variant names (default: all)");
   app.add_option("--warmup", o.warmup, "Untimed runs before the timed ones")
       ->check(CLI::Range(0, 100));
@@ -911,6 +979,8 @@ int run(int argc, char** argv) {
   app.add_option("--w4-steps", o.w4_steps, "RK4 steps per trajectory in W4");
   app.add_option("--w4-every", every, "Comma list of k for W4 (0: no output), default 0,1,10,100");
   app.add_option("--engine-steps", o.engine_steps, "RK4 steps of the engine campaign");
+  app.add_option("--campaigns", o.campaign_dir, "Folder of the shipped campaigns (gravity)");
+  app.add_option("--gravity-gpu-n", o.gravity_gpu_n, "Samples of each gravity GPU run");
   app.add_option("--check-n", o.check_n, "Samples of the odeint-vs-eglider check");
   app.add_option("--out", o.out_path, "Append JSON lines to this file (default: stdout)");
   CLI11_PARSE(app, argc, argv);
@@ -975,6 +1045,7 @@ int run(int argc, char** argv) {
   stage("W3", true, [&] { run_w3(c); });
   stage("W4", true, [&] { run_w4(c); });
   stage("engine", false, [&] { run_engine(c); });
+  stage("gravity", false, [&] { run_gravity(c); });
   stage("cpu", false, [&] { run_cpu(c); });
   stage("odeint", true, [&] { run_odeint(c); });
   return 0;

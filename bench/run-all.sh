@@ -87,6 +87,7 @@ stage W1 40 --only W1
 stage engine 60 --only engine --repeats 3
 stage W3 50 --only W3
 stage cpu 35 --only cpu
+stage gravity 60 --only gravity --repeats 3 --campaigns "$here/../campaigns"
 stage W2 130 --only W2
 stage odeint 50 --only odeint
 

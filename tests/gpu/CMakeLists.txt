@@ -2,7 +2,7 @@
 add_executable(gpu_tests gpu_main.cpp test_gpu_propagate.cpp test_gpu_field.cpp test_gpu_engine.cpp
                          test_gpu_dispersion.cpp test_gpu_basin.cpp
                          test_gpu_potential_map.cpp test_gpu_tricubic.cpp
-                         test_gpu_harmonics.cpp test_gpu_polyhedron.cpp)
+                         test_gpu_harmonics.cpp test_gpu_polyhedron.cpp backend_agreement.cpp)
 target_link_libraries(gpu_tests PRIVATE Catch2::Catch2 eglider_outputs eglider_test_support)
 target_compile_definitions(gpu_tests PRIVATE EGLIDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_test(NAME gpu_tests COMMAND gpu_tests)

@@ -19,40 +19,19 @@
 #include "host/model/dispersion_plan_factory.h"
 #include "host/model/model_factory.h"
 #include "kernels/gpu/gpu_engine.h"
+#include "tests/gpu/backend_agreement.h"
 
 namespace eglider {
 namespace {
 
 TEST_CASE("GPU campaign backend reproduces the CPU backend on the default campaign", "[gpu]") {
   const CampaignSettings settings = parse_campaign_toml(default_campaign_toml(), "default");
-  RunRequest request;
-  request.samples = 4000;
-  request.seed = 11;
-  request.batch_size = 1500;  // several batches, the last one partial
-  request.backend = BackendChoice::kCpu;
-  const CampaignRun cpu = run_campaign(settings, request, nullptr);
-  request.backend = BackendChoice::kGpu;
-  const CampaignRun gpu = run_campaign(settings, request, nullptr);
-  REQUIRE(gpu.info.backend == "gpu");
-  std::vector<double> differences;
-  long long mismatches = 0;
-  for (long long i = 0; i < request.samples; ++i) {
-    REQUIRE(std::memcmp(&cpu.outputs.draws[i], &gpu.outputs.draws[i], sizeof(SampleDraws)) == 0);
-    mismatches += cpu.outputs.results[i].outcome != gpu.outputs.results[i].outcome;
-    differences.push_back(
-        norm(cpu.outputs.results[i].final_position_m - gpu.outputs.results[i].final_position_m) /
-        norm(cpu.outputs.results[i].final_position_m));
-  }
-  std::sort(differences.begin(), differences.end());
-  std::printf(
-      "engine GPU vs CPU, default campaign, %lld samples: outcome mismatches %lld, "
-      "relative position difference median %.2e max %.2e; held CPU %lld GPU %lld\n",
-      request.samples, mismatches, differences[differences.size() / 2], differences.back(),
-      cpu.summary.counts[0], gpu.summary.counts[0]);
-  CHECK(mismatches <= request.samples / 200);
+  // Several batches of 1500, the last one partial.
+  const BackendAgreement a = run_on_both_backends(settings, 4000, 11, 1500, "default campaign");
+  CHECK(a.outcome_mismatches <= 4000 / 200);
   // The GPU summary is reduced on the device: it must equal the counts of the copied results.
-  CHECK(gpu.summary.counts == summarize_outcomes(gpu.outputs.results).counts);
-  CHECK(differences[differences.size() / 2] < 1e-6);
+  CHECK(a.gpu.summary.counts == summarize_outcomes(a.gpu.outputs.results).counts);
+  CHECK(a.median_difference() < 1e-6);
 }
 
 // GpuEngineTuning changes speed, never results: the refilling dopri5 kernel and the

@@ -6,13 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <vector>
 
 #include "analysis/zero_velocity_map.h"
 #include "host/engine/campaign_runner.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_interpolation.h"
+#include "tests/gpu/backend_agreement.h"
 #include "tests/support/campaign_fixture.h"
 
 namespace eglider {
@@ -27,32 +26,11 @@ CampaignSettings tricubic_default_campaign() {
 TEST_CASE("GPU campaign backend on the tricubic-phi field reproduces the CPU backend",
           "[gpu][tricubic]") {
   const CampaignSettings settings = tricubic_default_campaign();
-  RunRequest request;
-  request.samples = 2000;
-  request.seed = 5;
-  request.batch_size = 800;
-  request.backend = BackendChoice::kCpu;
-  const CampaignRun cpu = run_campaign(settings, request, nullptr);
-  request.backend = BackendChoice::kGpu;
-  const CampaignRun gpu = run_campaign(settings, request, nullptr);
-  REQUIRE(gpu.info.backend == "gpu");
-  std::vector<double> differences;
-  long long mismatches = 0;
-  for (long long i = 0; i < request.samples; ++i) {
-    REQUIRE(std::memcmp(&cpu.outputs.draws[i], &gpu.outputs.draws[i], sizeof(SampleDraws)) == 0);
-    mismatches += cpu.outputs.results[i].outcome != gpu.outputs.results[i].outcome;
-    differences.push_back(
-        norm(cpu.outputs.results[i].final_position_m - gpu.outputs.results[i].final_position_m) /
-        norm(cpu.outputs.results[i].final_position_m));
-  }
-  std::sort(differences.begin(), differences.end());
-  std::printf(
-      "engine GPU vs CPU, default campaign with tricubic-phi, %lld samples: outcome mismatches "
-      "%lld, relative position difference median %.2e max %.2e\n",
-      request.samples, mismatches, differences[differences.size() / 2], differences.back());
+  const BackendAgreement a =
+      run_on_both_backends(settings, 2000, 5, 800, "default campaign with tricubic-phi");
   // FP64 on both sides: only FMA contraction differs, far below the texture path's 1e-8.
-  CHECK(mismatches == 0);
-  CHECK(differences[differences.size() / 2] < 1e-10);
+  CHECK(a.outcome_mismatches == 0);
+  CHECK(a.median_difference() < 1e-10);
 }
 
 TEST_CASE("GPU zero-velocity map on the tricubic-phi field equals the CPU map",

@@ -80,7 +80,9 @@ TEST_CASE(
   // A list of one value: every sample draws it.
   const std::string nominal_w0 =
       "target = \"body.prime_meridian_deg\"\ndistribution = \"list\"\nvalues = [0.0]";
-  const EngineSettings engine = make_engine_settings(harmonics_campaign_with(nominal_w0));
+  // The model points into the settings' coefficients: keep them alive.
+  const CampaignSettings settings = harmonics_campaign_with(nominal_w0);
+  const EngineSettings engine = make_engine_settings(settings);
   const BodyRotation nominal = engine.nominal_model.gravity.rotation;
   const BodyRotation drawn = drawn_rotation(nominal_w0, DispersionTargetId::kPrimeMeridianDeg);
   for (int i = 0; i < 3; ++i)
@@ -109,7 +111,8 @@ TEST_CASE("A drawn spin axis turns the field: the pole's tilt shows in the accel
   // field; the nominal draw (dec 90) feels the campaign's.
   const std::string nominal_dec =
       "target = \"body.spin_axis_dec_deg\"\ndistribution = \"list\"\nvalues = [90.0]";
-  const EngineSettings engine = make_engine_settings(harmonics_campaign_with(nominal_dec));
+  const CampaignSettings settings = harmonics_campaign_with(nominal_dec);
+  const EngineSettings engine = make_engine_settings(settings);
   const FrameModel& frame = engine.nominal_model.frame;
   const Vec3 r{-21.0, 6.0, 4.5};
   GravityModel same = engine.nominal_model.gravity, tilted = engine.nominal_model.gravity;

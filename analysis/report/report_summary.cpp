@@ -4,6 +4,7 @@
 #include "analysis/report/report_campaign.h"
 #include "analysis/report/report_html.h"
 #include "host/model/field_description.h"
+#include "kernels/physics/spacecraft_potential.h"
 
 namespace eglider {
 namespace {
@@ -46,10 +47,18 @@ std::vector<std::pair<std::string, std::string>> model_rows(const CampaignResult
                                 get({"propagation", "rtol"}), get({"propagation", "atol"}),
                                 get({"propagation", "max_step"})));
   rows.emplace_back("duration", get({"propagation", "duration"}) + " s");
+  // The potential from the stored charge and radius, so results files written before the
+  // resolved settings carried potential_V state it too.
+  const double potential_V =
+      isolated_sphere_potential_V(report::json_double(c, {"spacecraft", "charge"}),
+                                  report::json_double(c, {"spacecraft", "radius"}));
   rows.emplace_back(
       "spacecraft",
-      fmt::format("mass {} kg, radius {} m, Q/M {} C kg-1", get({"spacecraft", "mass"}),
-                  get({"spacecraft", "radius"}), get({"spacecraft", "charge_to_mass"})));
+      fmt::format("mass {} kg, radius {} m, Q/M {} C kg-1, Q {} C, potential {} V (isolated "
+                  "sphere in vacuum, no plasma shielding)",
+                  get({"spacecraft", "mass"}), get({"spacecraft", "radius"}),
+                  get({"spacecraft", "charge_to_mass"}), get({"spacecraft", "charge"}),
+                  report::json_text(report::json_number(potential_V))));
   rows.emplace_back("initial state",
                     fmt::format("position {} m, velocity {} m s-1", get({"initial", "position"}),
                                 get({"initial", "velocity"})));

@@ -17,6 +17,7 @@
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
 #include "host/model/field_interpolation.h"
+#include "host/model/spacecraft_charge.h"
 #include "host/outputs/equilibria_file.h"
 
 namespace eglider {
@@ -69,6 +70,7 @@ void print_table(const EquilibriaReport& report) {
             << fmt::format("field       {}\n",
                            field_summary_line(settings.field, report.model.field.data.get()))
             << fmt::format("convention  {}\n", kPotentialConvention)
+            << fmt::format("V_sc        {}\n", kSpacecraftPotentialNote)
             << fmt::format("region      x [{}, {}] y [{}, {}] z [{}, {}] m (RIC)\n", region[0],
                            region[1], region[2], region[3], region[4], region[5]);
   for (double ratio : report.charge_to_mass_C_kg) {
@@ -76,7 +78,8 @@ void print_table(const EquilibriaReport& report) {
     for (const Equilibrium& e : report.equilibria)
       if (e.charge_to_mass_C_kg == ratio)
         rows.push_back(&e);
-    std::cout << fmt::format("\nQ/M = {} C/kg: {} equilibri{}\n", ratio, rows.size(),
+    std::cout << fmt::format("\nQ/M = {} C/kg (spacecraft potential {:.6g} V): {} equilibri{}\n",
+                             ratio, spacecraft_potential_V(settings.spacecraft, ratio), rows.size(),
                              rows.size() == 1 ? "um" : "a");
     if (rows.empty())
       continue;

@@ -14,6 +14,7 @@
 #include "host/engine/outcome_names.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
+#include "host/model/spacecraft_charge.h"
 
 namespace eglider {
 namespace {
@@ -42,6 +43,7 @@ nlohmann::ordered_json propagate_json(const CampaignSettings& settings,
           {"outcome", outcome_name(result.outcome)},
           {"events", events},
           {"field", describe_field(settings.field, run.field.get())},
+          {"spacecraft", spacecraft_charge_json(settings.spacecraft)},
           {"steps",
            {{"accepted", result.accepted_steps},
             {"rejected", result.rejected_steps},
@@ -57,6 +59,7 @@ void print_summary(const CampaignSettings& settings, const NominalTrajectory& ru
                            build_info::kVersion, build_info::kGitSha, settings.campaign.name,
                            settings.source_path)
             << fmt::format("field     {}\n", field_summary_line(settings.field, run.field.get()))
+            << fmt::format("charge    {}\n", spacecraft_charge_line(settings.spacecraft))
             << fmt::format("outcome   {}\n", outcome_name(result.outcome))
             << fmt::format("t_final   {:.9g} s\n", result.t_final_s)
             << fmt::format("position  [{:.12g}, {:.12g}, {:.12g}] m (RIC)\n", r.x, r.y, r.z)

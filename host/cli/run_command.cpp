@@ -30,6 +30,7 @@
 #include "host/model/campaign_choices.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
+#include "host/model/spacecraft_charge.h"
 #include "host/outputs/basin_group.h"
 #include "host/outputs/results_file.h"
 #include "host/outputs/results_file_reader.h"
@@ -61,6 +62,7 @@ nlohmann::ordered_json summary_json(const CampaignSettings& settings, const Fiel
   json["samples"] = summary.samples;
   json["backend"] = info.backend;
   json["device"] = info.device;
+  json["spacecraft"] = spacecraft_charge_json(settings.spacecraft);
   json["outcomes"] = outcome_counts_json(summary);
   const bool undetected = field && settings.field.outside == OutsidePolicyChoice::kZero;
   json["samples_left_field_domain"] =
@@ -152,6 +154,7 @@ void print_summary(const CampaignSettings& settings, const FieldData* field,
   const auto& p = summary.hold_probability;
   std::cout << fmt::format("campaign  {} ({})\n", settings.campaign.name, settings.source_path)
             << fmt::format("field     {}\n", field_summary_line(settings.field, field))
+            << fmt::format("charge    {}\n", spacecraft_charge_line(settings.spacecraft))
             << fmt::format("backend   {} on {}\n", info.backend, info.device)
             << fmt::format("samples   {} (seed {})\n", summary.samples, info.seed);
   for (int k = 0; k < kSampleOutcomeCount; ++k) {

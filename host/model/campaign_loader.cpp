@@ -19,6 +19,7 @@
 #include "host/model/toml_reader.h"
 #include "kernels/physics/constants.h"
 #include "kernels/physics/polyhedron.h"
+#include "kernels/physics/spacecraft_potential.h"
 
 namespace eglider {
 namespace {
@@ -66,6 +67,7 @@ const std::vector<KeySpec> kSpacecraftKeys{
     {"radius", "spacecraft radius, m"},
     {"charge", "spacecraft charge, C"},
     {"charge_to_mass", "charge-to-mass ratio, C/kg"},
+    {"potential_V", "potential of the isolated conducting sphere, V"},
     {"srp", "none or cannonball"},
     {"c_abs", "absorbed fraction of sunlight, needed for srp = \"cannonball\""},
     {"c_spec", "specularly reflected fraction, needed for srp = \"cannonball\""},
@@ -323,6 +325,23 @@ OrbitSection parse_orbit(const TomlTableReader& r) {
   return o;
 }
 
+// The charge is given one way: as Q, as Q/M or as the sphere's potential. The key given later
+// in the file is the one blamed, naming the earlier one.
+void check_one_charge_key(const TomlTableReader& r) {
+  std::vector<std::string_view> given;
+  for (std::string_view key : {"charge", "charge_to_mass", "potential_V"}) {
+    if (r.has(key))
+      given.push_back(key);
+  }
+  if (given.size() < 2)
+    return;
+  std::sort(given.begin(), given.end(),
+            [&](std::string_view a, std::string_view b) { return r.line(a) < r.line(b); });
+  r.fail(given[1], fmt::format("conflicts with {} on line {}; give one of spacecraft.charge, "
+                               "spacecraft.charge_to_mass or spacecraft.potential_V",
+                               r.full_key(given[0]), r.line(given[0])));
+}
+
 SpacecraftSection parse_spacecraft(const TomlTableReader& r) {
   SpacecraftSection s;
   s.mass_kg = r.required_number("mass");
@@ -330,18 +349,16 @@ SpacecraftSection parse_spacecraft(const TomlTableReader& r) {
   s.radius_m = r.required_number("radius");
   check_positive(r, "radius", s.radius_m, "m");
 
+  check_one_charge_key(r);
   const std::optional<double> charge = r.number("charge");
   const std::optional<double> charge_to_mass = r.number("charge_to_mass");
-  if (charge && charge_to_mass) {
-    const bool charge_first = r.line("charge") <= r.line("charge_to_mass");
-    const std::string_view first = charge_first ? "charge" : "charge_to_mass";
-    const std::string_view second = charge_first ? "charge_to_mass" : "charge";
-    r.fail(second, fmt::format("conflicts with {} on line {}; give spacecraft.charge or "
-                               "spacecraft.charge_to_mass, not both",
-                               r.full_key(first), r.line(first)));
-  }
-  s.charge_C = charge ? *charge : charge_to_mass.value_or(0.0) * s.mass_kg;
+  const std::optional<double> potential = r.number("potential_V");
+  if (potential)
+    s.charge_C = isolated_sphere_charge_C(*potential, s.radius_m);
+  else
+    s.charge_C = charge ? *charge : charge_to_mass.value_or(0.0) * s.mass_kg;
   s.charge_to_mass_C_kg = charge_to_mass ? *charge_to_mass : s.charge_C / s.mass_kg;
+  s.potential_V = potential ? *potential : isolated_sphere_potential_V(s.charge_C, s.radius_m);
   s.charge_given_as_ratio = charge_to_mass.has_value();
 
   s.srp = read_choice(r, "srp", kSrpChoices, SrpChoice::kCannonball);

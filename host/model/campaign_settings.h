@@ -76,10 +76,15 @@ struct OrbitSection {
 struct SpacecraftSection {
   double mass_kg;
   double radius_m;
-  // Exactly one of charge_C and charge_to_mass_C_kg is given in the file; both are resolved here.
+  // At most one of charge, charge_to_mass and potential_V is given in the file; all three are
+  // resolved here. potential_V is the isolated conducting sphere's (kernels/physics/
+  // spacecraft_potential.h): nominal mass and radius, no plasma shielding.
   double charge_C;
   double charge_to_mass_C_kg;
-  bool charge_given_as_ratio;  // the file gave charge_to_mass: Q/M stays fixed if M is dispersed
+  double potential_V;
+  // The file gave charge_to_mass: Q/M stays fixed if M is dispersed. A potential_V is resolved to
+  // a charge once, with the nominal radius: Q stays fixed if the radius is dispersed.
+  bool charge_given_as_ratio;
   SrpChoice srp;
   double c_abs;
   double c_spec;

@@ -117,6 +117,7 @@ nlohmann::json campaign_to_json(const CampaignSettings& s) {
                         {"radius", s.spacecraft.radius_m},
                         {"charge", s.spacecraft.charge_C},
                         {"charge_to_mass", s.spacecraft.charge_to_mass_C_kg},
+                        {"potential_V", s.spacecraft.potential_V},
                         {"srp", choice_name(kSrpChoices, s.spacecraft.srp)},
                         {"c_abs", s.spacecraft.c_abs},
                         {"c_spec", s.spacecraft.c_spec},

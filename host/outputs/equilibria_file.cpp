@@ -8,6 +8,7 @@
 #include "host/base/output_header.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
+#include "host/model/spacecraft_charge.h"
 
 namespace eglider {
 namespace {
@@ -16,11 +17,12 @@ namespace {
 constexpr StabilityClass kClasses[] = {
     StabilityClass::kStable, StabilityClass::kGyroscopicallyStable, StabilityClass::kUnstable};
 
-nlohmann::ordered_json equilibrium_json(const Equilibrium& e) {
+nlohmann::ordered_json equilibrium_json(const Equilibrium& e, const SpacecraftSection& spacecraft) {
   const Vec3 r = e.position_m;
   nlohmann::ordered_json j;
   j["position"] = {r.x, r.y, r.z};
   j["qm"] = e.charge_to_mass_C_kg;
+  j["spacecraft_potential_V"] = spacecraft_potential_V(spacecraft, e.charge_to_mass_C_kg);
   j["altitude"] = e.altitude_m;
   j["U"] = e.potential_m2_s2;
   j["hessian_eigenvalues"] = e.stability.hessian_eigenvalues_s2;
@@ -79,8 +81,14 @@ nlohmann::ordered_json equilibria_json(const EquilibriaReport& report) {
   j["gravity"] = report.model.gravity;
   j["region"] = report.region_m;
   j["qm"] = report.charge_to_mass_C_kg;
+  std::vector<double> searched_potential_V;
+  for (double qm : report.charge_to_mass_C_kg)
+    searched_potential_V.push_back(spacecraft_potential_V(settings.spacecraft, qm));
+  j["spacecraft_potential_V"] = searched_potential_V;
+  j["spacecraft_potential_note"] = kSpacecraftPotentialNote;
   j["units"] = {{"position", "m (RIC)"},
                 {"qm", "C kg-1"},
+                {"spacecraft_potential_V", "V"},
                 {"altitude", "m"},
                 {"U", "m2 s-2"},
                 {"hessian_eigenvalues", "s-2"},
@@ -89,7 +97,7 @@ nlohmann::ordered_json equilibria_json(const EquilibriaReport& report) {
                 {"region", "m (RIC: x0, x1, y0, y1, z0, z1)"}};
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const Equilibrium& e : report.equilibria)
-    list.push_back(equilibrium_json(e));
+    list.push_back(equilibrium_json(e, settings.spacecraft));
   j["equilibria"] = list;
   return j;
 }
@@ -98,12 +106,14 @@ void write_equilibria_file(const std::string& path, const EquilibriaReport& repo
   const CampaignSettings& settings = report.settings;
   const std::vector<Equilibrium>& found = report.equilibria;
   const size_t n = found.size();
-  std::vector<double> position, ratio, potential, altitude, curvature, re, im, residual;
+  std::vector<double> position, ratio, spacecraft_volts, potential, altitude, curvature, re, im,
+      residual;
   std::vector<int> cls, stable_1d, collinear;
   std::vector<std::string> modes;
   for (const Equilibrium& e : found) {
     position.insert(position.end(), {e.position_m.x, e.position_m.y, e.position_m.z});
     ratio.push_back(e.charge_to_mass_C_kg);
+    spacecraft_volts.push_back(spacecraft_potential_V(settings.spacecraft, e.charge_to_mass_C_kg));
     potential.push_back(e.potential_m2_s2);
     altitude.push_back(e.altitude_m);
     residual.push_back(norm(e.gradient_m_s2));
@@ -136,9 +146,15 @@ void write_equilibria_file(const std::string& path, const EquilibriaReport& repo
                                       {report.region_m.begin(), report.region_m.end()});
     h5::write_double_vector_attribute(g, "searched_charge_to_mass_C_kg",
                                       report.charge_to_mass_C_kg);
+    std::vector<double> searched_potential_V;
+    for (double qm : report.charge_to_mass_C_kg)
+      searched_potential_V.push_back(spacecraft_potential_V(settings.spacecraft, qm));
+    h5::write_double_vector_attribute(g, "searched_spacecraft_potential_V", searched_potential_V);
     h5::write_double_attribute(g, "count", static_cast<double>(n));
     write_table(g, "position_m", position, n, 3, "m", "equilibrium position (RIC)");
     write_table(g, "charge_to_mass_C_kg", ratio, n, 1, "C kg-1", "charge-to-mass ratio Q/M");
+    write_table(g, "spacecraft_potential_V", spacecraft_volts, n, 1, "V",
+                std::string("potential of Q/M: ") + kSpacecraftPotentialNote);
     write_table(g, "potential_m2_s2", potential, n, 1, "m2 s-2", "effective potential U");
     write_table(g, "altitude_m", altitude, n, 1, "m", "altitude above the body's sphere");
     write_table(g, "residual_m_s2", residual, n, 1, "m s-2", "|grad U| at the reported point");

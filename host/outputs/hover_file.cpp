@@ -12,6 +12,7 @@
 #include "host/base/output_header.h"
 #include "host/model/campaign_loader.h"
 #include "host/model/field_description.h"
+#include "host/model/spacecraft_charge.h"
 
 namespace eglider {
 namespace {
@@ -148,8 +149,10 @@ nlohmann::ordered_json hover_json(const HoverReport& r) {
                    {"spacecraft_radius_m", r.settings.spacecraft.radius_m},
                    {"spacecraft_mass_kg", r.settings.spacecraft.mass_kg},
                    {"semi_major_axis_au", r.settings.orbit.semi_major_axis_au}};
+  json["spacecraft_potential_note"] = kSpacecraftPotentialNote;
   json["units"] = {{"x", "m"},
                    {"qm", "C kg-1"},
+                   {"spacecraft_potential_V", "V"},
                    {"E_x", "V m-1"},
                    {"qm_E_x_needed", "m s-2"},
                    {"d2U_dx2", "s-2"},
@@ -171,8 +174,14 @@ nlohmann::ordered_json hover_json(const HoverReport& r) {
   json["range"] = {{"from", r.range.from_m}, {"to", r.range.to_m}, {"points", r.range.points}};
   json["stable_ranges"] = ranges_json(r.rows);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (const HoverRow& row : r.rows)
-    rows.push_back(row_json(row));
+  for (const HoverRow& row : r.rows) {
+    nlohmann::ordered_json j = row_json(row);
+    j["spacecraft_potential_V"] = row.hover
+                                      ? nlohmann::ordered_json(spacecraft_potential_V(
+                                            r.settings.spacecraft, row.hover->charge_to_mass_C_kg))
+                                      : nullptr;
+    rows.push_back(j);
+  }
   json["rows"] = rows;
   nlohmann::ordered_json sweeps = nlohmann::ordered_json::object();
   for (const HoverSweepResult& sweep : r.sweeps)
@@ -211,21 +220,23 @@ void print_hover_tables(std::ostream& out, const HoverReport& r) {
       << "hover     " << kHoverCondition << '\n'
       << "U         " << kPotentialConvention << '\n'
       << fmt::format("plasma    sweeps: {}\n", plasma_scaling_json(r)["note"].get<std::string>())
-      << "gravity   " << r.model.gravity << '\n';
+      << "gravity   " << r.model.gravity << '\n'
+      << "V_sc      " << kSpacecraftPotentialNote << '\n';
   print_ranges(out, r.rows);
-  out << fmt::format("{:>10} {:>13} {:>12} {:>13} {:>8}  {:<22} {}\n", "x [m]", "Q/M [C/kg]",
-                     "E_x [V/m]", "d2U/dx2 [s-2]", "1-D", "3-D class", "modes");
+  out << fmt::format("{:>10} {:>13} {:>12} {:>12} {:>13} {:>8}  {:<22} {}\n", "x [m]", "Q/M [C/kg]",
+                     "V_sc [V]", "E_x [V/m]", "d2U/dx2 [s-2]", "1-D", "3-D class", "modes");
   for (const HoverRow& row : r.rows) {
     if (!row.hover) {
-      out << fmt::format("{:>10.4f} {:>13} {:>12} {:>13} {:>8}  ({})\n", row.x_m, "none",
-                         row.inside_field_domain ? fmt::format("{:.5e}", row.e_x_V_m) : "-", "-",
-                         "-", undefined_note(row));
+      out << fmt::format("{:>10.4f} {:>13} {:>12} {:>12} {:>13} {:>8}  ({})\n", row.x_m, "none",
+                         "-", row.inside_field_domain ? fmt::format("{:.5e}", row.e_x_V_m) : "-",
+                         "-", "-", undefined_note(row));
       continue;
     }
     const HoverPoint& h = *row.hover;
-    out << fmt::format("{:>10.4f} {:>13.5e} {:>12.5e} {:>13.5e} {:>8}  {:<22} {}\n", row.x_m,
-                       h.charge_to_mass_C_kg, row.e_x_V_m, h.d2U_dx2_s2,
-                       h.stable_1d ? "stable" : "unstable",
+    out << fmt::format("{:>10.4f} {:>13.5e} {:>12.5e} {:>12.5e} {:>13.5e} {:>8}  {:<22} {}\n",
+                       row.x_m, h.charge_to_mass_C_kg,
+                       spacecraft_potential_V(r.settings.spacecraft, h.charge_to_mass_C_kg),
+                       row.e_x_V_m, h.d2U_dx2_s2, h.stable_1d ? "stable" : "unstable",
                        stability_class_name(h.stability.stability), h.stability.mode_type);
   }
   for (const HoverSweepResult& sweep : r.sweeps) {
@@ -404,6 +415,11 @@ void write_file(const std::string& path, const HoverReport& r) {
   const CurveColumns c = columns_of(r.rows, nullptr);
   write_doubles(hover, "charge_to_mass_C_kg", {points}, c.qm, "C kg-1",
                 "hover charge-to-mass ratio (study eq. 43/47)");
+  std::vector<double> potential;
+  for (double qm : c.qm)
+    potential.push_back(spacecraft_potential_V(r.settings.spacecraft, qm));  // NaN stays NaN
+  write_doubles(hover, "spacecraft_potential_V", {points}, potential, "V",
+                std::string("potential of the hover charge: ") + kSpacecraftPotentialNote);
   write_doubles(hover, "e_x_V_m", {points}, c.e_x, "V m-1", "E_x of the field");
   write_doubles(hover, "qm_E_x_needed_m_s2", {points}, c.needed, "m s-2",
                 "-(3 N^2 x + a_g,x + a_p,x): the (Q/M) E_x that hovers");
@@ -411,8 +427,9 @@ void write_file(const std::string& path, const HoverReport& r) {
   write_doubles(hover, "hessian_eigenvalues_s2", {points, 3}, c.eigenvalues, "s-2",
                 "eigenvalues of grad grad U at the hover Q/M, ascending");
   write_codes(hover, {points}, c.stable_1d, c.stability);
-  for (const char* dataset : {"charge_to_mass_C_kg", "e_x_V_m", "qm_E_x_needed_m_s2", "d2U_dx2_s2",
-                              "hessian_eigenvalues_s2", "stable_1d", "class"}) {
+  for (const char* dataset :
+       {"charge_to_mass_C_kg", "spacecraft_potential_V", "e_x_V_m", "qm_E_x_needed_m_s2",
+        "d2U_dx2_s2", "hessian_eigenvalues_s2", "stable_1d", "class"}) {
     h5::Handle d = h5::open_dataset(hover, dataset);
     h5::attach_dimension_scale(d, x_scale, "x_m", 0);
   }

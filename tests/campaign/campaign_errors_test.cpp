@@ -81,7 +81,7 @@ TEST_CASE("unknown key: did-you-mean, else the valid keys", "[campaign]") {
        "bad.toml:10: spacecraft.chrage: unknown key; did you mean 'charge'?"},
       {with_line(9, "c_diff = 0.43\ncolour = \"red\""),
        "bad.toml:10: spacecraft.colour: unknown key; valid keys in [spacecraft]: mass, radius, "
-       "charge, charge_to_mass, srp, c_abs, c_spec, c_diff"},
+       "charge, charge_to_mass, potential_V, srp, c_abs, c_spec, c_diff"},
       // A misspelt required key is reported as misspelt, not as missing.
       {with_line(2, "muu = 0.0017"), "bad.toml:2: body.muu: unknown key; did you mean 'mu'?"},
       {with_dispersion("target = \"spacecraft.mass\"\ndistribution = \"normal\"\nsigm = 0.1"),
@@ -205,14 +205,29 @@ TEST_CASE("initial position inside the body or beyond the escape distance", "[ca
   });
 }
 
-TEST_CASE("charge and charge_to_mass together", "[campaign]") {
+TEST_CASE("more than one of charge, charge_to_mass and potential_V", "[campaign]") {
   check_errors({
       {with_line(6, "radius = 0.065\ncharge = 1e-6\ncharge_to_mass = 1e-6"),
        "bad.toml:8: spacecraft.charge_to_mass: conflicts with spacecraft.charge on line 7; give "
-       "spacecraft.charge or spacecraft.charge_to_mass, not both (got 1e-06)"},
+       "one of spacecraft.charge, spacecraft.charge_to_mass or spacecraft.potential_V (got "
+       "1e-06)"},
       {with_line(6, "radius = 0.065\ncharge_to_mass = 1e-6\ncharge = 1e-6"),
        "bad.toml:8: spacecraft.charge: conflicts with spacecraft.charge_to_mass on line 7; give "
-       "spacecraft.charge or spacecraft.charge_to_mass, not both (got 1e-06)"},
+       "one of spacecraft.charge, spacecraft.charge_to_mass or spacecraft.potential_V (got "
+       "1e-06)"},
+      {with_line(6, "radius = 0.065\npotential_V = -9e5\ncharge = 1e-6"),
+       "bad.toml:8: spacecraft.charge: conflicts with spacecraft.potential_V on line 7; give "
+       "one of spacecraft.charge, spacecraft.charge_to_mass or spacecraft.potential_V (got "
+       "1e-06)"},
+      {with_line(6, "radius = 0.065\ncharge_to_mass = 1e-6\npotential_V = -9e5"),
+       "bad.toml:8: spacecraft.potential_V: conflicts with spacecraft.charge_to_mass on line 7; "
+       "give one of spacecraft.charge, spacecraft.charge_to_mass or spacecraft.potential_V (got "
+       "-900000)"},
+      // All three: the second in the file is blamed, naming the first.
+      {with_line(6, "radius = 0.065\npotential_V = 1\ncharge = 1e-6\ncharge_to_mass = 1e-6"),
+       "bad.toml:8: spacecraft.charge: conflicts with spacecraft.potential_V on line 7; give "
+       "one of spacecraft.charge, spacecraft.charge_to_mass or spacecraft.potential_V (got "
+       "1e-06)"},
   });
 }
 

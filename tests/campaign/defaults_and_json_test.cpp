@@ -87,6 +87,36 @@ TEST_CASE("charge and charge_to_mass resolve each other", "[campaign]") {
   CHECK(t.spacecraft.charge_to_mass_C_kg == Approx(1.5e-6));
 }
 
+TEST_CASE("potential_V resolves to the charge of the isolated sphere and back", "[campaign]") {
+  // minimal(): mass 2 kg, radius 0.065 m. C = 4 pi eps0 R, eps0 from CODATA 2018.
+  const double capacitance_F = 4.0 * 3.14159265358979323846 * 8.8541878128e-12 * 0.065;
+  const CampaignSettings s =
+      parse_campaign_toml(minimal().set("spacecraft", "potential_V", -9e5).str(), "volts.toml");
+  CHECK(s.spacecraft.potential_V == -9e5);
+  CHECK(s.spacecraft.charge_C == Approx(-9e5 * capacitance_F).epsilon(1e-14));
+  CHECK(s.spacecraft.charge_to_mass_C_kg == Approx(-9e5 * capacitance_F / 2.0).epsilon(1e-14));
+  CHECK_FALSE(s.spacecraft.charge_given_as_ratio);
+
+  // The resolved charge, given back as spacecraft.charge, gives the same potential.
+  const CampaignSettings t = parse_campaign_toml(
+      minimal().set("spacecraft", "charge", s.spacecraft.charge_C).str(), "charge.toml");
+  CHECK(t.spacecraft.potential_V == Approx(-9e5).epsilon(1e-14));
+
+  const nlohmann::json json = campaign_to_json(s);
+  CHECK(json["spacecraft"]["potential_V"] == -9e5);
+  CHECK(json["spacecraft"]["charge"].get<double>() == Approx(-9e5 * capacitance_F));
+  CHECK(json["spacecraft"]["charge_to_mass"].get<double>() == Approx(-9e5 * capacitance_F / 2.0));
+}
+
+TEST_CASE("a charge given in coulomb or C/kg states its potential", "[campaign]") {
+  const double capacitance_F = 4.0 * 3.14159265358979323846 * 8.8541878128e-12 * 0.065;
+  const CampaignSettings s =
+      parse_campaign_toml(minimal().set("spacecraft", "charge_to_mass", -1e-5).str(), "ratio.toml");
+  CHECK(s.spacecraft.potential_V == Approx(-2e-5 / capacitance_F));
+  const CampaignSettings none = parse_campaign_toml(minimal().str(), "minimal.toml");
+  CHECK(none.spacecraft.potential_V == 0.0);
+}
+
 TEST_CASE("field.file is resolved relative to the campaign file", "[campaign]") {
   const CampaignSettings relative = parse_campaign_toml(
       minimal().set("field", {{"source", "file"}, {"file", "../fields/sheath.h5"}}).str(),

@@ -5,6 +5,13 @@ eglider_cli_case(hover_table CODE 0 ARGS hover ${HOVER_DEFAULT} --points 25
                  STDOUT "field +SYNTHETIC.*stable +1-D.*Q/M \\[C/kg\\].*3-D class")
 eglider_cli_case(hover_json_keys CODE 0 ARGS hover ${HOVER_DEFAULT} --points 25 --json
                  STDOUT "\"synthetic\": true.*\"units\": {.*\"qm\": \"C kg-1\".*\"held_fixed\": {}.*\"rows\": \\[\n +{\n +\"x\": [-0-9.e]+,\n +\"qm\": [-0-9.e]+,\n +\"E_x\": [-0-9.e]+,\n +\"qm_E_x_needed\": [-0-9.e]+,\n +\"d2U_dx2\": [-0-9.e]+,\n +\"stable_1d\": (true|false),\n +\"class\": \"[a-z_]+\",\n +\"mode_type\": \"[a-z x]+\",\n +\"hessian_eigenvalues\": \\[")
+# The hover charge's potential at x = -42 m, in volts: |V| of 1e5 to 1e7 V (6 or 7 digits before
+# the point), the order the study's Q/M -5.05e-6 C/kg on a 1.33 kg, 0.065 m sphere implies
+# (-0.93 MV; tests/analysis/hover_potential_test.cpp checks the closed form).
+eglider_cli_case(hover_json_potential CODE 0 ARGS hover ${HOVER_DEFAULT} --from -42 --to -41 --points 2 --json
+                 STDOUT "\"spacecraft_potential_V\": \"V\".*\"rows\": \\[\n +{\n +\"x\": -42\\.0,.*\"spacecraft_potential_V\": -?[1-9][0-9][0-9][0-9][0-9][0-9][0-9]?\\.[0-9]+\n")
+eglider_cli_case(hover_table_potential CODE 0 ARGS hover ${HOVER_DEFAULT} --points 25
+                 STDOUT "Q/M \\[C/kg\\] +V_sc \\[V\\] +E_x \\[V/m\\]")
 # The campaign's own radius normalises to exactly 1.
 eglider_cli_case(hover_sweep_radius CODE 0
                  ARGS hover ${HOVER_DEFAULT} --points 13 --sweep radius=0.065,0.5 --json

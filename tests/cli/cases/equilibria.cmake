@@ -7,15 +7,15 @@
 set(EQ_BOX -300,300,-300,300,-300,300)
 eglider_cli_case(equilibria_reference_json CODE 0
                  ARGS equilibria campaigns/reference.toml --qm 0 --region ${EQ_BOX} --json
-                 STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": true.*\"convention\": \"U\\(r\\) = .*C = \\|v\\|\\^2 \\+ 2U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
+                 STDOUT "\"campaign\": {.*\"field\": {.*\"synthetic\": true.*\"convention\": \"U\\(r\\) = .*C = \\|v\\|\\^2 \\+ 2U.*\"region\": \\[.*\"qm\": \\[.*\"units\": {.*\"equilibria\": \\[\n +{\n +\"position\": \\[\n +177\\.45254[0-9]*,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": 0\\.0,\n +\"spacecraft_potential_V\": 0\\.0,\n +\"altitude\": 163\\.45254[0-9]*,\n +\"U\": -[0-9.e-]+,\n +\"hessian_eigenvalues\": \\[.*\"linear_eigenvalues\": \\[\n +\\[\n +[0-9.e-]+,\n +[0-9.e-]+\n +\\],.*\"class\": \"unstable\",\n +\"mode_type\": \"saddle x center x center\",\n +\"stable_1d\": false,\n +\"collinear\": true,\n +\"residual\": [0-9.e-]+\n")
 # The study's Fig. 10: with Q = -10 uC (Q/M = -7.519e-6 C/kg on 1.33 kg) a collinear sunlit
 # equilibrium exists above the photoelectron layer (tens of metres out; docs/validation.md).
 eglider_cli_case(equilibria_default_sunlit_collinear CODE 0
                  ARGS equilibria campaigns/default.toml --qm -7.519e-6 --json
-                 STDOUT "\"synthetic\": true.*\"position\": \\[\n +-[1-5][0-9]\\.[0-9]+,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": -7\\.519e-06,\n +\"altitude\": [1-4][0-9]\\.[0-9]+,")
+                 STDOUT "\"synthetic\": true.*\"position\": \\[\n +-[1-5][0-9]\\.[0-9]+,\n +0\\.0,\n +0\\.0\n +\\],\n +\"qm\": -7\\.519e-06,\n +\"spacecraft_potential_V\": -[0-9.e+]+,\n +\"altitude\": [1-4][0-9]\\.[0-9]+,")
 eglider_cli_case(equilibria_table CODE 0
                  ARGS equilibria campaigns/reference.toml --qm-list 0,1e-6 --region ${EQ_BOX}
-                 STDOUT "Q/M = 0 C/kg: 1 equilibrium.*177\\.45254[0-9] +0\\.000000 +0\\.000000.*unstable +saddle x center x center +no.*Q/M = 1e-06 C/kg")
+                 STDOUT "Q/M = 0 C/kg \\(spacecraft potential 0 V\\): 1 equilibrium.*177\\.45254[0-9] +0\\.000000 +0\\.000000.*unstable +saddle x center x center +no.*Q/M = 1e-06 C/kg")
 eglider_cli_case(equilibria_out CODE 0
                  ARGS equilibria campaigns/reference.toml --qm 0
                       --out ${EGLIDER_CLI_OUT}/equilibria.h5

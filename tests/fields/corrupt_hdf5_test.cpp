@@ -19,12 +19,6 @@ namespace {
 
 using Catch::Matchers::Message;
 
-std::string crashed_message(const std::string& path) {
-  return path +
-         ": the HDF5 library failed reading this file (crashed with signal 11, Segmentation "
-         "fault): it is corrupt";
-}
-
 TEST_CASE("A native field file that crashes HDF5 is an InputError naming the file",
           "[fields][hdf5][corrupt]") {
   testing::TempDir dir("eglider-corrupt-field");
@@ -32,11 +26,13 @@ TEST_CASE("A native field file that crashes HDF5 is an InputError naming the fil
   testing::write_hdf5_with_corrupt_heap_index(path, "format", kNativeFieldFormat);
   REQUIRE(testing::signal_reading_string_attribute(path, "format") == SIGSEGV);
 
-  CHECK_THROWS_MATCHES(load_field_file(path), InputError, Message(crashed_message(path)));
-  CHECK_THROWS_MATCHES(read_native_field(path), InputError, Message(crashed_message(path)));
-  CHECK_THROWS_MATCHES(is_native_field_file(path), InputError, Message(crashed_message(path)));
+  CHECK_THROWS_MATCHES(load_field_file(path), InputError, Message(testing::segfault_refusal(path)));
+  CHECK_THROWS_MATCHES(read_native_field(path), InputError,
+                       Message(testing::segfault_refusal(path)));
+  CHECK_THROWS_MATCHES(is_native_field_file(path), InputError,
+                       Message(testing::segfault_refusal(path)));
   // The same file, asked again: this process survived every fault and still reads HDF5.
-  CHECK_THROWS_MATCHES(load_field_file(path), InputError, Message(crashed_message(path)));
+  CHECK_THROWS_MATCHES(load_field_file(path), InputError, Message(testing::segfault_refusal(path)));
 }
 
 TEST_CASE("An openPMD file that crashes HDF5 is an InputError naming the file",
@@ -46,11 +42,12 @@ TEST_CASE("An openPMD file that crashes HDF5 is an InputError naming the file",
   testing::write_hdf5_with_corrupt_heap_index(path, "openPMD", "1.1.0");
   REQUIRE(testing::signal_reading_string_attribute(path, "openPMD") == SIGSEGV);
 
-  CHECK_THROWS_MATCHES(import_openpmd_field(path), InputError, Message(crashed_message(path)));
+  CHECK_THROWS_MATCHES(import_openpmd_field(path), InputError,
+                       Message(testing::segfault_refusal(path)));
   // Telling the format needs only the attribute's existence, which the damage leaves readable;
   // the loader then reads the file as openPMD and meets the crash.
   CHECK(is_openpmd_file(path));
-  CHECK_THROWS_MATCHES(load_field_file(path), InputError, Message(crashed_message(path)));
+  CHECK_THROWS_MATCHES(load_field_file(path), InputError, Message(testing::segfault_refusal(path)));
 }
 
 }  // namespace

@@ -19,4 +19,11 @@ void write_hdf5_with_corrupt_heap_index(const std::string& path, const std::stri
 // does to the library, independent of eglider.
 int signal_reading_string_attribute(const std::string& path, const std::string& name);
 
+// The one line eglider gives for a file that crashed the HDF5 library with SIGSEGV.
+inline std::string segfault_refusal(const std::string& path) {
+  return path +
+         ": the HDF5 library failed reading this file (crashed with signal 11, Segmentation "
+         "fault): it is corrupt";
+}
+
 }  // namespace eglider::testing

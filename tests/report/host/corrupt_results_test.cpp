@@ -22,12 +22,6 @@ namespace {
 
 using Catch::Matchers::Message;
 
-std::string crashed_message(const std::string& path) {
-  return path +
-         ": the HDF5 library failed reading this file (crashed with signal 11, Segmentation "
-         "fault): it is corrupt";
-}
-
 TEST_CASE("A results file that crashes HDF5 is an InputError naming the file",
           "[report][hdf5][corrupt]") {
   testing::TempDir dir("eglider-corrupt-results");
@@ -35,13 +29,16 @@ TEST_CASE("A results file that crashes HDF5 is an InputError naming the file",
   testing::write_hdf5_with_corrupt_heap_index(path, "format", kResultsFormat);
   REQUIRE(testing::signal_reading_string_attribute(path, "format") == SIGSEGV);
 
-  CHECK_THROWS_MATCHES(read_campaign_results(path), InputError, Message(crashed_message(path)));
+  CHECK_THROWS_MATCHES(read_campaign_results(path), InputError,
+                       Message(testing::segfault_refusal(path)));
   CHECK_THROWS_MATCHES(require_results_file(path, true), InputError,
-                       Message(crashed_message(path)));
-  CHECK_THROWS_MATCHES(open_analysis_file(path), InputError, Message(crashed_message(path)));
-  CHECK_THROWS_MATCHES(analysis_sections({path}, ""), InputError, Message(crashed_message(path)));
+                       Message(testing::segfault_refusal(path)));
+  CHECK_THROWS_MATCHES(open_analysis_file(path), InputError,
+                       Message(testing::segfault_refusal(path)));
+  CHECK_THROWS_MATCHES(analysis_sections({path}, ""), InputError,
+                       Message(testing::segfault_refusal(path)));
   CHECK_THROWS_MATCHES(merge_results_files({path}, dir.file("merged.h5"), "eglider merge"),
-                       InputError, Message(crashed_message(path)));
+                       InputError, Message(testing::segfault_refusal(path)));
 }
 
 TEST_CASE("An analysis file that crashes HDF5 is an InputError naming the file",
@@ -51,7 +48,8 @@ TEST_CASE("An analysis file that crashes HDF5 is an InputError naming the file",
   testing::write_hdf5_with_corrupt_heap_index(path, "format", kZvcFormat);
   REQUIRE(testing::signal_reading_string_attribute(path, "format") == SIGSEGV);
 
-  CHECK_THROWS_MATCHES(analysis_sections({path}, ""), InputError, Message(crashed_message(path)));
+  CHECK_THROWS_MATCHES(analysis_sections({path}, ""), InputError,
+                       Message(testing::segfault_refusal(path)));
 }
 
 }  // namespace
